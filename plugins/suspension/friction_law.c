@@ -36,19 +36,35 @@ void friction_eval(const friction_params *p, const double v[2], const double z[2
         alpha = 1;
     else if (zn > zba)
         alpha = 0.5 * sin(M_PI * (zn - 0.5 * (zss + zba)) / (zss - zba)) + 0.5;
+    /* Sliding removes the velocity's outward component along z: (z.v)+ z / z_ss^2 on the bristle's
+     * circle |z| = z_ss (Dupont et al.), written with max(|z|, z_ss)^2 so that it stays the projection
+     * (at most |v|) outside the circle, where a falling bound has left z: with z_ss^2 it grew as
+     * |z| |v| / z_ss^2 there, without bound as the normal force went to zero (a side bearing lifting
+     * while it slides: 1e8 N at 10 N of bound). Equal on the circle, so the law inside it is unchanged. */
+    const double zr = fmax(zn, zss);
     for (int a = 0; a < 2; ++a) {
         zdot[a] = v[a];
-        if (zv > 0 && alpha > 0) zdot[a] -= zss > 0 ? alpha * zv * z[a] / (zss * zss) : 0.0;
+        if (zv > 0 && alpha > 0 && zr > 0) zdot[a] -= alpha * zv * z[a] / (zr * zr);
     }
-    if (zn > zss && zn > 0) {
-        /* Bound fell below the bristle force: relax toward z_ss (rate k/c, or 1000 1/s without damping). */
+    double F_k[2], F_c[2]; /* the bristle's elastic and damping forces, k z and c z' */
+    if (zn > zss) {
+        /* Bound fell below the bristle force: relax toward z_ss (rate k/c, or 1000 1/s without damping).
+         * With z' = v' - (k/c)(1 - z_ss/|z|) z (v' the velocity less its sliding part) the force
+         * k z + c z' is F_c z/|z| + c v': the bound itself plus the damping of v'. The damping part is
+         * scaled by z_ss/|z| (1 on the circle), so that the whole force goes to zero with the normal force,
+         * continuously: a lifted contact carries none. */
         const double rate = p->c_N_s_per_m > 0 ? k / p->c_N_s_per_m : 1000.0;
+        const double share = zss / zn;
+        for (int a = 0; a < 2; ++a) {
+            const double vp = zdot[a];
+            zdot[a] -= rate * (1 - share) * z[a];
+            F_k[a] = share * k * z[a];
+            F_c[a] = p->c_N_s_per_m * share * vp;
+        }
+    } else {
         for (int a = 0; a < 2; ++a)
-            zdot[a] -= rate * (1 - zss / zn) * z[a];
-        if (zss == 0)
-            for (int a = 0; a < 2; ++a)
-                zdot[a] = -rate * z[a];
+            F_k[a] = k * z[a], F_c[a] = p->c_N_s_per_m * zdot[a];
     }
     for (int a = 0; a < 2; ++a)
-        F[a] = k * z[a] + p->c_N_s_per_m * zdot[a];
+        F[a] = F_k[a] + F_c[a];
 }

@@ -187,6 +187,48 @@ static void side_bearing_tests(void) {
             if (sb_fz_rate(&dmp, -0.012 + 0.0005 * i, -2.0 + 0.1 * j) < 0) never_pulls = 0;
     check_true("side bearing: f_z >= 0 over d in [-12, 8] mm, d' in [-2, 2] m/s", never_pulls);
 
+    /* The bristle law while the bearing lifts and slides (the empty car's rolling body, issue 13): the cap's
+     * bristle deflected 2 mm by sliding at a high bound, then the column unloads towards separation (d up
+     * to P/k) while the plate still slides outward at 0.01 m/s. The friction force stays within its bound
+     * mu f_z plus the bristle damping's share c v z_ss/|z| (z_ss = mu f_z / k_b), vanishes with f_z, and
+     * has no jump: at 1 um steps of d the force changes by at most mu k dd plus the same damping share.
+     * (The law before grew as c |z| v / z_ss^2: 1e8 N at 10 N of bound, and stopped the empty car.) */
+    mock_element br;
+    mock_init(&br, "side_bearing");
+    mock_number(&br, "k_z_N_per_m", k);
+    mock_number(&br, "preload_N", P);
+    mock_number(&br, "travel_m", travel);
+    mock_number(&br, "mu", mu);
+    check_true("bristle-law side bearing created", mock_create(&br, &err) == 0);
+    const double kb = 5e6, cb = 1e4, vs = 0.01; /* the element's defaults; sliding speed */
+    int bounded = 1, continuous = 1;
+    double worst_excess = 0, prev_fx = 0;
+    const double d_unload = P / k, dd = 1e-6;
+    for (int i = 0; i <= 2000; ++i) {
+        const double d = d_unload - 1e-3 + i * dd;
+        br.states[0] = 2e-3, br.states[1] = 0;
+        const double v[3] = {vs, 0, 0};
+        double fxi;
+        const double fzi = sb_eval(&br, d, v, &fxi);
+        const double zss = mu * fzi / kb, bound = mu * fzi + cb * vs * zss / 2e-3;
+        if (fabs(fxi) > bound * (1 + 1e-9) + 1e-9) bounded = 0;
+        if (fabs(fxi) - bound > worst_excess) worst_excess = fabs(fxi) - bound;
+        if (i > 0 && fabs(fxi - prev_fx) > mu * k * dd * (1 + cb * vs / (kb * 2e-3)) * 1.01 + 1e-9)
+            continuous = 0;
+        prev_fx = fxi;
+    }
+    check_close("side bearing, bristle: |F| within mu f_z + c v z_ss/|z| while lifting (worst excess, N)",
+                worst_excess, 0, 0, 1e-6);
+    check_true("side bearing, bristle: friction within its bound over 1 mm of lift to separation", bounded);
+    check_true("side bearing, bristle: no jump in friction over 1 um steps of lift", continuous);
+    {
+        double fx0;
+        const double v[3] = {vs, 0, 0};
+        br.states[0] = 2e-3, br.states[1] = 0;
+        sb_eval(&br, d_unload + 1e-4, v, &fx0);
+        check_close("side bearing, bristle: no friction once separated (f_z = 0)", fx0, 0, 0, 1e-12);
+    }
+
     /* Clearance type: gap 2 mm, then k, stop after travel. */
     mock_element c;
     mock_init(&c, "side_bearing");
