@@ -46,6 +46,10 @@ void friction_eval(const friction_params *p, const double v[2], const double z[2
         zdot[a] = v[a];
         if (zv > 0 && alpha > 0 && zr > 0) zdot[a] -= alpha * zv * z[a] / (zr * zr);
     }
+    /* The bristle damping is capped at F_c / (1 mm/s): it never exceeds the bound below 1 mm/s, and it goes
+     * to zero with the normal force (a contact without load, or mu = 0, exerts no force at all). The cap
+     * acts only below a bound of c x 1 mm/s (10-20 N for the C80B's elements). */
+    const double c = fmin(p->c_N_s_per_m, fmax(Fc, 0.0) / 1e-3);
     double F_k[2], F_c[2]; /* the bristle's elastic and damping forces, k z and c z' */
     if (zn > zss) {
         /* Bound fell below the bristle force: relax toward z_ss (rate k/c, or 1000 1/s without damping).
@@ -59,11 +63,14 @@ void friction_eval(const friction_params *p, const double v[2], const double z[2
             const double vp = zdot[a];
             zdot[a] -= rate * (1 - share) * z[a];
             F_k[a] = share * k * z[a];
-            F_c[a] = p->c_N_s_per_m * share * vp;
+            F_c[a] = c * share * vp;
         }
+        if (zss == 0) /* no bound (mu = 0, or the contact has lifted): z relaxes to 0, smoothly, no force */
+            for (int a = 0; a < 2; ++a)
+                zdot[a] = -rate * z[a], F_k[a] = F_c[a] = 0;
     } else {
         for (int a = 0; a < 2; ++a)
-            F_k[a] = k * z[a], F_c[a] = p->c_N_s_per_m * zdot[a];
+            F_k[a] = k * z[a], F_c[a] = c * zdot[a];
     }
     for (int a = 0; a < 2; ++a)
         F[a] = F_k[a] + F_c[a];
