@@ -139,5 +139,39 @@ expect "an empty twin that is not there" 2 "no empty twin" -- "$railflex" job "$
 for b in bad2 bad3 bad4 bad5; do
   [ -e "$work/$b" ] && { echo "FAIL a refused job left a results folder $b"; failures=$((failures + 1)); }
 done
+# 5. the rigid empty car over 150 m of the irregular track with every channel (round 7, docs/job.md: before the
+#    bristle law's fix this run stopped at 84 m: the rear wedges' bound fell to 336 N as their control springs
+#    unloaded, and the old law's sliding term pushed the friction 21 kN past it): it runs to the end, and every
+#    wedge's friction stays within its bound plus the bristle damping's share, at most c |v| (c = 2e4 N s/m, the
+#    wedge's sliding speed below 0.1 m/s here: 2 kN); the side bearings' switching law within mu f_z (1 N)
+"$railflex" run "$c80b/ride_empty.toml" --set integrator.distance_m=150 --set 'output.channels=["*"]' \
+  --out "$work/lift" --quiet || { echo "FAIL the rigid empty car did not run its 150 m"; failures=$((failures + 1)); }
+[ -f "$work/lift/channels.csv" ] && python3 - "$c80b/ride_empty.toml" "$work/lift/channels.csv" <<'EOF'
+import csv, math, sys, tomllib
+case = tomllib.load(open(sys.argv[1], "rb"))
+bearings = {e["name"]: e["mu"] for e in case["element"] if e.get("type") == "suspension.side_bearing"}
+wedges = [e["name"] for e in case["element"] if e.get("type") == "suspension.friction_wedge"]
+rows = csv.reader(open(sys.argv[2]))
+head = [h.split(" [")[0] for h in next(rows)]
+col = {n: i for i, n in enumerate(head)}
+worst = {"wedge": (-math.inf, ""), "bearing": (-math.inf, "")}
+for r in rows:
+    v = lambda name: float(r[col[name]])
+    for w in wedges:
+        ex = math.hypot(v(w + ".friction.y"), v(w + ".friction.z")) - v(w + ".friction_bound")
+        if ex > worst["wedge"][0]: worst["wedge"] = (ex, "%s at %s s" % (w, r[0]))
+    for b, mu in bearings.items():
+        ex = math.hypot(v(b + ".force.x"), v(b + ".force.y")) - mu * max(v(b + ".force.z"), 0.0)
+        if ex > worst["bearing"][0]: worst["bearing"] = (ex, "%s at %s s" % (b, r[0]))
+fails = 0
+for kind, n, tol in (("wedge", len(wedges), 2e3), ("bearing", len(bearings), 1.0)):
+    ok = n > 0 and worst[kind][0] <= tol
+    fails += not ok
+    print("%s %d %ss' friction within its bound + %g N over 150 m: largest excess %.1f N (%s)"
+          % ("ok  " if ok else "FAIL", n, kind, tol, worst[kind][0], worst[kind][1]))
+sys.exit(1 if fails else 0)
+EOF
+[ $? -eq 0 ] || failures=$((failures + 1))
+
 [ $failures -eq 0 ] && echo "all passed" || echo "$failures failed"
 exit $((failures > 0))
