@@ -11,7 +11,7 @@
  * docs/suspension.md);
  *  - constant friction (wedge pressed by a constant column force N_0): F_c = mu_c N_0.
  * The friction force follows friction_law.h (bristle state (y, z) or the switching-speed law), with the
- * bound blended between loading and unloading by the vertical rate (tanh over direction_speed_m_per_s).
+ * bound blended between loading and unloading by the direction of the column friction (bound(), below).
  * Force on the bolster in i axes: (0, -F_y, F_s - F_z); F_i = -F_j and the lever torque on i. */
 #include <math.h>
 #include <stdlib.h>
@@ -66,7 +66,7 @@ static const rf_param_desc params[P_COUNT] = {
     {"switching_speed_m_per_s", RF_PARAM_NUMBER, "m/s", 0, 1e-3, NULL, 1e-9, 10.0,
      "switching law: linear below"},
     {"direction_speed_m_per_s", RF_PARAM_NUMBER, "m/s", 0, 1e-3, NULL, 1e-9, 10.0,
-     "loading/unloading bound blended over this vertical rate"},
+     "switching law: loading/unloading bound blended over this vertical rate"},
     {"free_length_m", RF_PARAM_VEC3, "m", 0, 0, NULL, -HUGE_VAL, HUGE_VAL,
      "offset of j from i (i axes) at zero deflection"},
 };
@@ -174,12 +174,25 @@ static int fw_channels(void *self, size_t *n, const rf_channel_desc **out) {
     return RF_OK;
 }
 
-/* Column normal force and friction bound for spring force fs and vertical rate vz. */
-static void bound(const wedge *w, double fs, double vz, double *nc, double *fc) {
+/* Column normal force and friction bound for spring force fs. Loading (the bolster sliding down, the
+ * column friction on the wedge up) or unloading is the direction of the column friction itself: with the
+ * bristle law the sign of its vertical deflection z_z (tanh over a tenth of the mean sliding deflection,
+ * so the choice is made in the middle of a stick phase, where the force is far below either bound), with
+ * the switching law, which has no state, the sign of the vertical rate vz (tanh over
+ * direction_speed_m_per_s). At sliding both are the wedge equilibrium of the direction of motion; with the
+ * bristle law the bound no longer falls from its loading to its unloading value at every reversal of the
+ * rate, before the bristle has unloaded (round 7, docs/suspension.md). */
+static void bound(const wedge *w, double fs, double vz, double z_z, double *nc, double *fc) {
     if (!w->variable) {
         *nc = w->n0;
     } else {
-        const double load = 0.5 * (1 - tanh(vz / w->vd)); /* 1 moving down (loading), 0 moving up */
+        double load; /* 1 loading, 0 unloading */
+        if (w->fp.kind == FRICTION_BRISTLE) {
+            const double z_slide = w->mu_c * fs * 0.5 * (w->nc_load + w->nc_unload) / w->fp.k_N_per_m;
+            load = 0.5 * (1 - tanh(z_z / fmax(0.1 * z_slide, 1e-12)));
+        } else {
+            load = 0.5 * (1 - tanh(vz / w->vd));
+        }
         *nc = fs * (load * w->nc_load + (1 - load) * w->nc_unload);
     }
     *fc = w->mu_c * *nc;
@@ -195,7 +208,7 @@ static int fw_evaluate(void *self, const rf_eval_in *in, rf_eval_out *out, rf_er
         u[a] -= w->l0[a];
     const double fs = w->variable ? fmax(0.0, w->fs0 - w->ks * u[2]) : 0.0;
     double nc, fc;
-    bound(w, fs, ud[2], &nc, &fc);
+    bound(w, fs, ud[2], in->states[1], &nc, &fc);
     const double v2[2] = {ud[1], ud[2]}, z[2] = {in->states[0], in->states[1]};
     double F2[2], zd[2];
     friction_eval(&w->fp, v2, z, fc, F2, zd);

@@ -92,6 +92,15 @@ static void constant_wedge(mock_element *e, const char *law, double N0, double m
     if (mock_create(e, &err) != 0) printf("FAIL create: %s\n", err.text), exit(1);
 }
 
+/* The column normal force N_c of the massless wedge (x from the column toward the bolster, z up), from its
+ * equilibrium solved as a 2 x 2 linear system in N_c, N_s: friction on the wedge from the column s mu_c N_c
+ * (z), from the slope face s mu_s N_s along (sin, -cos); loading s = +1, unloading s = -1. */
+static double wedge_nc_equilibrium(double th, double mc, double ms, double Fs, double sg) {
+    const double a11 = 1, a12 = -cos(th) + sg * ms * sin(th), a21 = sg * mc, a22 = -sin(th) - sg * ms * cos(th);
+    const double b1 = 0, b2 = -Fs;
+    return (b1 * a22 - a12 * b2) / (a11 * a22 - a12 * a21);
+}
+
 int main(void) {
     rf_error err;
     const double N0 = 20e3, mu = 0.3, Ff = mu * N0, kb = 2e7, zss = Ff / kb;
@@ -204,16 +213,12 @@ int main(void) {
                          vj[3] = {0, 0, dir ? 0.1 : -0.1};
             mock_marker(&m2[0], p0, v0, 0);
             mock_marker(&m2[1], pj, vj, 0);
+            /* sliding: the bristle deflected in the direction of the motion (the bound follows the column
+             * friction's direction, 1 mm against a blend width of 0.05 mm: 1e-16 of the other share) */
+            vw.states[0] = 0, vw.states[1] = dir ? 1e-3 : -1e-3;
             mock_eval(&vw, m2, NULL, NULL, NULL);
             const double Fs = fs0 - ksp * uz;
-            /* Wedge equilibrium (x from the column toward the bolster, z up), unknowns N_c, N_s; friction on
-             * the wedge from the column s_c mu_c N_c (z), from the slope face s_s mu_s N_s along (sin, -cos):
-             * loading s_c = +1, s_s = +1; unloading both -1. */
-            const double sg = dir ? -1.0 : 1.0;
-            const double a11 = 1, a12 = -cos(th) + sg * ms * sin(th), a21 = sg * mc,
-                         a22 = -sin(th) - sg * ms * cos(th);
-            const double b1 = 0, b2 = -Fs;
-            const double det = a11 * a22 - a12 * a21, Nc = (b1 * a22 - a12 * b2) / det;
+            const double Nc = wedge_nc_equilibrium(th, mc, ms, Fs, dir ? -1.0 : 1.0);
             char what[120];
             snprintf(what, sizeof what, "variable wedge, %s at %.0f mm: bound = mu_c N_c (equilibrium)",
                      dir ? "unloading" : "loading", -uz * 1e3);
@@ -222,6 +227,28 @@ int main(void) {
             snprintf(what, sizeof what, "variable wedge, spring force at %.0f mm", -uz * 1e3);
             check_close(what, vw.channels[ch_s], Fs, 1e-12, 0);
         }
+    }
+
+    /* 4b. The switching law has no state: its bound follows the vertical rate (tanh at 100 v_d). */
+    mock_element vs;
+    mock_init(&vs, "friction_wedge");
+    mock_number(&vs, "wedge_angle_deg", 36.3);
+    mock_number(&vs, "mu_column", mc);
+    mock_number(&vs, "mu_slope", ms);
+    mock_number(&vs, "control_spring_k_N_per_m", ksp);
+    mock_number(&vs, "control_spring_preload_N", fs0);
+    mock_string(&vs, "friction_law", "switching");
+    check_true("variable wedge, switching law, created", mock_create(&vs, &err) == 0);
+    for (int dir = 0; dir < 2; ++dir) {
+        rf_marker_state m2[2];
+        const double p0[3] = {0, 0, 0}, vj[3] = {0, 0, dir ? 0.1 : -0.1};
+        mock_marker(&m2[0], p0, p0, 0);
+        mock_marker(&m2[1], p0, vj, 0);
+        mock_eval(&vs, m2, NULL, NULL, NULL);
+        check_close(dir ? "variable wedge, switching law, unloading: bound = mu_c N_c (equilibrium)"
+                        : "variable wedge, switching law, loading: bound = mu_c N_c (equilibrium)",
+                    vs.channels[mock_channel(&vs, "friction_bound")],
+                    mc * wedge_nc_equilibrium(th, mc, ms, fs0, dir ? -1.0 : 1.0), 1e-9, 0);
     }
 
     /* 5. Bad input. */
