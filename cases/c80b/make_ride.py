@@ -89,12 +89,14 @@ PED_GX, PED_GY, PED_STOP_K = 0.002, 0.005, 1.0e8
 # car body's largest sway force: 150 kN over two nests of 6.5 MN/m is 11.5 mm); contact stiffness 1e8 N/m as the
 # pedestal jaws (assumed, cast steel on a wear liner); rounded over 0.5 mm.
 GIB_CLEARANCE_M, GIB_STOP_K, GIB_SMOOTHING_M = 0.010, 1.0e8, 5.0e-4
-# Friction law of the centre plates and side bearings: the switching-speed law (the seed paper's choice).
-# With the bristle law there (stick stiffness 5e7 N m/rad in yaw, 5 MN/m at the caps) the run diverges at
-# 72 m of the route (bolster yaw rate and longitudinal acceleration growing within 0.1 s: docs/bogie.md);
-# the wedges keep the bristle law. Its linear range below 1e-3 rad/s (plate) and 1e-3 m/s (caps) holds the
-# body nearly stuck at small rates.
-BOWL_FRICTION_LAW = "switching"
+# Friction law of the centre plates and side bearings: the stick-capable bristle law, as at the wedges (stick
+# stiffness 5e7 N m/rad in yaw at the plate, 5 MN/m at the caps: the elements' defaults). Round 3 had to take the
+# switching-speed law (the seed paper's) here because the run diverged at 72 m; the cause was the bristle law's
+# sliding term, unbounded where the bound falls (fixed in round 7, docs/bogie.md 7.9), and the bristle law now
+# runs. The switching law's linear range below 1e-3 rad/s made the plate a yaw damper of about 8.6e6 N m s/rad at
+# small rates, which a friction plate is not: with the bristle law the linear critical speed is lower (7.9).
+# "switching" remains the option for comparison.
+BOWL_FRICTION_LAW = "bristle"
 # Wheelset back-to-back distance: 1353 mm, the Chinese standard for freight wheelsets (the C80B's LM wheels on
 # CHN60 are set for it; UIC's 1360 mm is S1002's design value). docs/bogie.md: with S1002 on UIC60 1:40 it
 # lowers the equivalent conicity and widens the flangeway clearance.
@@ -221,8 +223,9 @@ def main():
     w("# saddles are the pedestals' adapters). Non-linear elements (docs/suspension.md): variable-friction wedges")
     w("# at the columns, centre plates that lift at the rim with yaw friction, constant-contact side bearings with")
     w("# preload, friction and a solid stop, pedestals with rubber shear pads and jaw clearances, bolster gibs,")
-    w("# cross bracing; the wedges with a stick-capable bristle law, the centre plates and side bearings with the")
-    w("# switching-speed law (docs/bogie.md 3). Wheel on UIC60 1:40: %s" % (
+    w("# cross bracing; every friction contact (wedges, centre plates, side bearings) with the stick-capable %s" % (
+        "bristle law" if BOWL_FRICTION_LAW == "bristle" else "bristle law at the wedges, the switching law at plates and bearings"))
+    w("# (docs/bogie.md 7.9). Wheel on UIC60 1:40: %s" % (
         "the LM-like stand-in (1:20 tread, LM's quoted flange;" if wheel == "lmlike" else "S1002 (for comparison;"))
     w("# docs/bogie.md 7.2; the real LM/CN60 geometry is not public, docs/contact.md).")
     if not loaded:

@@ -143,7 +143,7 @@ done
 #    bristle law's fix this run stopped at 84 m: the rear wedges' bound fell to 336 N as their control springs
 #    unloaded, and the old law's sliding term pushed the friction 21 kN past it): it runs to the end, and every
 #    wedge's friction stays within its bound plus the bristle damping's share, at most c |v| (c = 2e4 N s/m, the
-#    wedge's sliding speed below 0.1 m/s here: 2 kN); the side bearings' switching law within mu f_z (1 N)
+#    wedge's sliding speed below 0.1 m/s here: 2 kN), every side bearing's within mu f_z + 1 kN (c = 1e4 N s/m)
 "$railflex" run "$c80b/ride_empty.toml" --set integrator.distance_m=150 --set 'output.channels=["*"]' \
   --out "$work/lift" --quiet || { echo "FAIL the rigid empty car did not run its 150 m"; failures=$((failures + 1)); }
 [ -f "$work/lift/channels.csv" ] && python3 - "$c80b/ride_empty.toml" "$work/lift/channels.csv" <<'EOF'
@@ -164,7 +164,7 @@ for r in rows:
         ex = math.hypot(v(b + ".force.x"), v(b + ".force.y")) - mu * max(v(b + ".force.z"), 0.0)
         if ex > worst["bearing"][0]: worst["bearing"] = (ex, "%s at %s s" % (b, r[0]))
 fails = 0
-for kind, n, tol in (("wedge", len(wedges), 2e3), ("bearing", len(bearings), 1.0)):
+for kind, n, tol in (("wedge", len(wedges), 2e3), ("bearing", len(bearings), 1e3)):
     ok = n > 0 and worst[kind][0] <= tol
     fails += not ok
     print("%s %d %ss' friction within its bound + %g N over 150 m: largest excess %.1f N (%s)"
