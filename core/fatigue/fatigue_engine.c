@@ -43,6 +43,11 @@ struct rf_fatigue_engine {
     size_t *point_curve;
     double *load_min, *load_max;
     double cos_t[RF_CRITICAL_PLANES], sin_t[RF_CRITICAL_PLANES];
+    /* a sequence of records (rf_fatigue_engine_next_record): the channels above are the current record's */
+    size_t record_samples; /* samples of the current record */
+    size_t channel_base;   /* sequence index of the current record's first channel */
+    double *dom_value;     /* per point: the dominant score of the earlier records (NULL: none) */
+    size_t *dom_channel;   /* per point: its channel's sequence index */
 };
 
 /* ---------------------------------------------------------------- rainflow kernel */
@@ -278,6 +283,7 @@ int rf_fatigue_engine_push(rf_fatigue_engine *e, const double *loads, size_t str
         rc |= w[i].rc;
     }
     e->n_samples += n;
+    e->record_samples += n;
     if (rc) {
         snprintf(err->text, sizeof err->text, "fatigue engine: out of memory for a rainflow residue");
         return -1;
@@ -302,17 +308,6 @@ void rf_fatigue_engine_damage(const rf_fatigue_engine *e, double *out) {
             worst = e->ct.damage[i] > worst ? e->ct.damage[i] : worst;
         out[p] = worst;
     }
-}
-
-size_t rf_fatigue_engine_dominant_channel(const rf_fatigue_engine *e, size_t p) {
-    size_t best = 0;
-    double best_v = -1;
-    for (size_t k = 0; k < e->n_channels; k++) {
-        double range = e->n_samples ? e->load_max[k] - e->load_min[k] : 0;
-        double v = e->unit_von_mises[p * e->n_channels + k] * range;
-        if (v > best_v) best_v = v, best = k;
-    }
-    return best;
 }
 
 size_t rf_fatigue_engine_samples(const rf_fatigue_engine *e) {
@@ -344,98 +339,79 @@ void rf_fatigue_engine_destroy(rf_fatigue_engine *e) {
     free(ct->damage), free(ct->slab);
     free(e->is_shell), free(e->coef_offset), free(e->coef), free(e->unit_von_mises), free(e->counter_offset);
     free(e->curves), free(e->point_curve), free(e->load_min), free(e->load_max);
+    free(e->dom_value), free(e->dom_channel);
     free(e);
 }
 
-int rf_fatigue_engine_create(const rf_fatigue_engine_setup *su, rf_fatigue_engine **out, rf_error *err) {
+/* What a record's superposition needs (the coefficients, the dominant-channel data, the load ranges), built
+ * for the engine's points from setup su; point p of the engine is point field_point[p] of su->field (NULL:
+ * the same index). Nothing of the engine is changed. */
+typedef struct record_coefficients {
+    size_t *coef_offset;
+    double *coef, *unit_von_mises, *load_min, *load_max;
+} record_coefficients;
+
+static void free_coefficients(record_coefficients *rc) {
+    free(rc->coef_offset), free(rc->coef), free(rc->unit_von_mises), free(rc->load_min), free(rc->load_max);
+    memset(rc, 0, sizeof *rc);
+}
+
+static int build_coefficients(const rf_fatigue_engine *e, const rf_fatigue_engine_setup *su,
+                              const size_t *field_point, record_coefficients *out, rf_error *err) {
     const rf_stress_field *f = su->field;
-    *out = NULL;
-    if (su->n_channels == 0) {
-        snprintf(err->text, sizeof err->text, "fatigue engine: no load channels");
-        return -1;
-    }
-    rf_fatigue_engine *e = calloc(1, sizeof *e);
-    if (!e) goto oom;
-    size_t np = f->n_points, K = su->n_channels;
-    e->n_points = np, e->n_channels = K;
-    e->criterion = su->criterion, e->residue = su->residue;
-    e->n_threads = su->n_threads > 0 ? su->n_threads : 1;
-    for (int j = 0; j < RF_CRITICAL_PLANES; j++) {
-        double th = (double)j * 10.0 * 3.14159265358979323846 / 180.0;
-        e->cos_t[j] = cos(th), e->sin_t[j] = sin(th);
-    }
-    e->is_shell = calloc(np ? np : 1, 1);
-    e->coef_offset = calloc(np ? np : 1, sizeof *e->coef_offset);
-    e->counter_offset = calloc(np + 1, sizeof *e->counter_offset);
-    e->unit_von_mises = calloc((np ? np : 1) * K, sizeof *e->unit_von_mises);
-    e->load_min = malloc(K * sizeof *e->load_min);
-    e->load_max = malloc(K * sizeof *e->load_max);
-    e->point_curve = malloc((np ? np : 1) * sizeof *e->point_curve);
-    size_t n_curves = 0;
-    for (size_t p = 0; p < np; p++)
-        n_curves = su->point_curve[p] + 1 > n_curves ? su->point_curve[p] + 1 : n_curves;
-    e->curves = malloc((n_curves ? n_curves : 1) * sizeof *e->curves);
-    if (!e->is_shell || !e->coef_offset || !e->counter_offset || !e->unit_von_mises || !e->load_min ||
-        !e->load_max || !e->point_curve || !e->curves)
-        goto oom;
-    memcpy(e->curves, su->curves, n_curves * sizeof *e->curves);
-    memcpy(e->point_curve, su->point_curve, np * sizeof *e->point_curve);
+    size_t np = e->n_points, K = su->n_channels;
+    memset(out, 0, sizeof *out);
+    out->coef_offset = calloc(np ? np : 1, sizeof *out->coef_offset);
+    out->unit_von_mises = calloc((np ? np : 1) * K, sizeof *out->unit_von_mises);
+    out->load_min = malloc(K * sizeof *out->load_min);
+    out->load_max = malloc(K * sizeof *out->load_max);
+    if (!out->coef_offset || !out->unit_von_mises || !out->load_min || !out->load_max) goto oom;
     for (size_t k = 0; k < K; k++) {
-        e->load_min[k] = HUGE_VAL, e->load_max[k] = -HUGE_VAL;
+        out->load_min[k] = HUGE_VAL, out->load_max[k] = -HUGE_VAL;
         if (!(su->channel_p_fea[k] != 0) || !isfinite(su->channel_p_fea[k])) {
             snprintf(err->text, sizeof err->text,
                      "fatigue engine: channel %zu: P_FEA must be finite and non-zero", k + 1);
-            rf_fatigue_engine_destroy(e);
-            return -1;
+            goto fail;
         }
         if (su->channel_case[k] >= f->n_cases) {
             snprintf(err->text, sizeof err->text, "fatigue engine: channel %zu: load case index out of range",
                      k + 1);
-            rf_fatigue_engine_destroy(e);
-            return -1;
+            goto fail;
         }
     }
-    size_t n_coef = 0, n_counters = 0;
+    size_t n_coef = 0;
     for (size_t p = 0; p < np; p++) {
-        int shell = f->surface[p] != RF_SURFACE_SOLID;
-        if (!shell && su->criterion == RF_CRIT_CRITICAL_PLANE) {
-            snprintf(err->text, sizeof err->text,
-                     "node %lld: the critical-plane criterion is defined for shell surface points "
-                     "(top/bottom) only; "
-                     "this point is solid",
-                     (long long)f->node_id[p]);
-            rf_fatigue_engine_destroy(e);
-            return -1;
-        }
-        e->is_shell[p] = (uint8_t)shell;
-        e->coef_offset[p] = n_coef;
-        n_coef += (shell ? 3 : 6) * K;
-        e->counter_offset[p] = n_counters;
-        n_counters += (shell && su->criterion == RF_CRIT_CRITICAL_PLANE) ? RF_CRITICAL_PLANES : 1;
+        out->coef_offset[p] = n_coef;
+        n_coef += (e->is_shell[p] ? 3 : 6) * K;
     }
-    e->counter_offset[np] = n_counters;
-    e->coef = malloc((n_coef ? n_coef : 1) * sizeof *e->coef);
-    if (!e->coef) goto oom;
+    out->coef = malloc((n_coef ? n_coef : 1) * sizeof *out->coef);
+    if (!out->coef) goto oom;
     for (size_t p = 0; p < np; p++) {
+        size_t q = field_point ? field_point[p] : p;
         double e1[3], e2[3];
-        if (e->is_shell[p] && rf_shell_frame(f->normal + 3 * p, e1, e2)) {
-            snprintf(err->text, sizeof err->text, "node %lld %s: the shell normal is zero",
-                     (long long)f->node_id[p], rf_surface_name((rf_surface)f->surface[p]));
-            rf_fatigue_engine_destroy(e);
-            return -1;
+        if ((f->surface[q] != RF_SURFACE_SOLID) != e->is_shell[p]) {
+            snprintf(err->text, sizeof err->text,
+                     "node %lld %s: a shell point in one record, solid in another", (long long)f->node_id[q],
+                     rf_surface_name((rf_surface)f->surface[q]));
+            goto fail;
         }
-        double *c = e->coef + e->coef_offset[p];
+        if (e->is_shell[p] && rf_shell_frame(f->normal + 3 * q, e1, e2)) {
+            snprintf(err->text, sizeof err->text, "node %lld %s: the shell normal is zero",
+                     (long long)f->node_id[q], rf_surface_name((rf_surface)f->surface[q]));
+            goto fail;
+        }
+        double *c = out->coef + out->coef_offset[p];
         for (size_t k = 0; k < K; k++) {
-            const double *s = f->stress_Pa + (p * f->n_cases + su->channel_case[k]) * 6;
+            const double *s = f->stress_Pa + (q * f->n_cases + su->channel_case[k]) * 6;
             double unit[6];
             for (int j = 0; j < 6; j++)
                 unit[j] = s[j] / su->channel_p_fea[k]; /* sigma_ij,k / P_FEA,k */
-            e->unit_von_mises[p * K + k] = von_mises6(unit);
+            out->unit_von_mises[p * K + k] = von_mises6(unit);
             if (e->is_shell[p]) {
                 /* a free surface carries no traction: sigma n must vanish (else the normal is wrong or
                  * the stresses are not surface stresses); 1 % of the tensor's size allows for rounding */
                 double n3[3];
-                rf_shell_normal(f->normal + 3 * p, n3);
+                rf_shell_normal(f->normal + 3 * q, n3);
                 double tx = s[0] * n3[0] + s[3] * n3[1] + s[5] * n3[2],
                        ty = s[3] * n3[0] + s[1] * n3[1] + s[4] * n3[2],
                        tz = s[5] * n3[0] + s[4] * n3[1] + s[2] * n3[2];
@@ -448,11 +424,10 @@ int rf_fatigue_engine_create(const rf_fatigue_engine_setup *su, rf_fatigue_engin
                              "of %.0f %% "
                              "of its size (sigma n should be 0 at a free surface): is the normal (%g, %g, "
                              "%g) right?",
-                             (long long)f->node_id[p], rf_surface_name((rf_surface)f->surface[p]),
-                             f->case_names[su->channel_case[k]], 100 * traction / size, f->normal[3 * p],
-                             f->normal[3 * p + 1], f->normal[3 * p + 2]);
-                    rf_fatigue_engine_destroy(e);
-                    return -1;
+                             (long long)f->node_id[q], rf_surface_name((rf_surface)f->surface[q]),
+                             f->case_names[su->channel_case[k]], 100 * traction / size, f->normal[3 * q],
+                             f->normal[3 * q + 1], f->normal[3 * q + 2]);
+                    goto fail;
                 }
                 double local[3];
                 rf_tensor_to_surface(unit, e1, e2, local);
@@ -464,6 +439,73 @@ int rf_fatigue_engine_create(const rf_fatigue_engine_setup *su, rf_fatigue_engin
             }
         }
     }
+    return 0;
+oom:
+    snprintf(err->text, sizeof err->text, "fatigue engine: out of memory");
+fail:
+    free_coefficients(out);
+    return -1;
+}
+
+static void take_coefficients(rf_fatigue_engine *e, record_coefficients *rc, size_t n_channels) {
+    free(e->coef_offset), free(e->coef), free(e->unit_von_mises), free(e->load_min), free(e->load_max);
+    e->coef_offset = rc->coef_offset, e->coef = rc->coef, e->unit_von_mises = rc->unit_von_mises;
+    e->load_min = rc->load_min, e->load_max = rc->load_max;
+    e->n_channels = n_channels;
+    e->record_samples = 0;
+    memset(rc, 0, sizeof *rc);
+}
+
+int rf_fatigue_engine_create(const rf_fatigue_engine_setup *su, rf_fatigue_engine **out, rf_error *err) {
+    const rf_stress_field *f = su->field;
+    *out = NULL;
+    if (su->n_channels == 0) {
+        snprintf(err->text, sizeof err->text, "fatigue engine: no load channels");
+        return -1;
+    }
+    rf_fatigue_engine *e = calloc(1, sizeof *e);
+    if (!e) goto oom;
+    size_t np = f->n_points;
+    e->n_points = np;
+    e->criterion = su->criterion, e->residue = su->residue;
+    e->n_threads = su->n_threads > 0 ? su->n_threads : 1;
+    for (int j = 0; j < RF_CRITICAL_PLANES; j++) {
+        double th = (double)j * 10.0 * 3.14159265358979323846 / 180.0;
+        e->cos_t[j] = cos(th), e->sin_t[j] = sin(th);
+    }
+    e->is_shell = calloc(np ? np : 1, 1);
+    e->counter_offset = calloc(np + 1, sizeof *e->counter_offset);
+    e->point_curve = malloc((np ? np : 1) * sizeof *e->point_curve);
+    size_t n_curves = 0;
+    for (size_t p = 0; p < np; p++)
+        n_curves = su->point_curve[p] + 1 > n_curves ? su->point_curve[p] + 1 : n_curves;
+    e->curves = malloc((n_curves ? n_curves : 1) * sizeof *e->curves);
+    if (!e->is_shell || !e->counter_offset || !e->point_curve || !e->curves) goto oom;
+    memcpy(e->curves, su->curves, n_curves * sizeof *e->curves);
+    memcpy(e->point_curve, su->point_curve, np * sizeof *e->point_curve);
+    size_t n_counters = 0;
+    for (size_t p = 0; p < np; p++) {
+        int shell = f->surface[p] != RF_SURFACE_SOLID;
+        if (!shell && su->criterion == RF_CRIT_CRITICAL_PLANE) {
+            snprintf(err->text, sizeof err->text,
+                     "node %lld: the critical-plane criterion is defined for shell surface points "
+                     "(top/bottom) only; "
+                     "this point is solid",
+                     (long long)f->node_id[p]);
+            rf_fatigue_engine_destroy(e);
+            return -1;
+        }
+        e->is_shell[p] = (uint8_t)shell;
+        e->counter_offset[p] = n_counters;
+        n_counters += (shell && su->criterion == RF_CRIT_CRITICAL_PLANE) ? RF_CRITICAL_PLANES : 1;
+    }
+    e->counter_offset[np] = n_counters;
+    record_coefficients rc;
+    if (build_coefficients(e, su, NULL, &rc, err)) {
+        rf_fatigue_engine_destroy(e);
+        return -1;
+    }
+    take_coefficients(e, &rc, su->n_channels);
     counters *ct = &e->ct;
     ct->n = n_counters;
     size_t nc = n_counters ? n_counters : 1;
@@ -490,4 +532,67 @@ oom:
     rf_fatigue_engine_destroy(e);
     snprintf(err->text, sizeof err->text, "fatigue engine: out of memory");
     return -1;
+}
+
+/* The best dominant score of point p over the current record's channels, and its channel there. */
+static double current_dominant(const rf_fatigue_engine *e, size_t p, size_t *channel) {
+    size_t best = 0;
+    double best_v = -1;
+    for (size_t k = 0; k < e->n_channels; k++) {
+        double range = e->record_samples ? e->load_max[k] - e->load_min[k] : 0;
+        double v = e->unit_von_mises[p * e->n_channels + k] * range;
+        if (v > best_v) best_v = v, best = k;
+    }
+    *channel = best;
+    return best_v;
+}
+
+size_t rf_fatigue_engine_dominant_channel(const rf_fatigue_engine *e, size_t p) {
+    size_t k;
+    double v = current_dominant(e, p, &k);
+    /* an earlier record keeps the point unless the current one moves it strictly more */
+    if (e->dom_value && e->dom_value[p] >= v) return e->dom_channel[p];
+    return e->channel_base + k;
+}
+
+int rf_fatigue_engine_next_record(rf_fatigue_engine *e, const rf_fatigue_engine_setup *su,
+                                  const size_t *field_point, rf_error *err) {
+    if (su->n_channels == 0) {
+        snprintf(err->text, sizeof err->text, "fatigue engine: no load channels");
+        return -1;
+    }
+    if (su->criterion != e->criterion || su->residue != e->residue) {
+        snprintf(err->text, sizeof err->text,
+                 "fatigue engine: a sequence is counted with one criterion and one residue mode");
+        return -1;
+    }
+    if (!field_point && su->field->n_points != e->n_points) {
+        snprintf(err->text, sizeof err->text,
+                 "fatigue engine: the record has %zu result points, expected %zu", su->field->n_points,
+                 e->n_points);
+        return -1;
+    }
+    record_coefficients rc;
+    if (build_coefficients(e, su, field_point, &rc, err)) return -1;
+    if (!e->dom_value) {
+        e->dom_value = malloc((e->n_points ? e->n_points : 1) * sizeof *e->dom_value);
+        e->dom_channel = malloc((e->n_points ? e->n_points : 1) * sizeof *e->dom_channel);
+        if (!e->dom_value || !e->dom_channel) {
+            free(e->dom_value), free(e->dom_channel);
+            e->dom_value = NULL, e->dom_channel = NULL;
+            free_coefficients(&rc);
+            snprintf(err->text, sizeof err->text, "fatigue engine: out of memory");
+            return -1;
+        }
+        for (size_t p = 0; p < e->n_points; p++)
+            e->dom_value[p] = -HUGE_VAL, e->dom_channel[p] = 0;
+    }
+    for (size_t p = 0; p < e->n_points; p++) { /* the finished record's dominant channel, per point */
+        size_t k;
+        double v = current_dominant(e, p, &k);
+        if (v > e->dom_value[p]) e->dom_value[p] = v, e->dom_channel[p] = e->channel_base + k;
+    }
+    e->channel_base += e->n_channels;
+    take_coefficients(e, &rc, su->n_channels);
+    return 0;
 }

@@ -69,6 +69,54 @@ static const char *miner_name(rf_miner_rule r) {
     return (unsigned)r < 4 ? n[r] : "?";
 }
 
+static int is_sequence(const rf_fatigue_results_input *in) {
+    return in->n_records > 1;
+}
+
+/* The name of the engine's channel i: the load map's, or of a sequence the name with its record ("@2"). */
+static const char *channel_name(const rf_fatigue_results_input *in, size_t i) {
+    return is_sequence(in) ? in->channel_names[i] : in->map->loads[i].channel;
+}
+
+/* The distance one repeat covers: the route sample, or the sequence's total. */
+static double repeat_m(const rf_fatigue_results_input *in) {
+    return is_sequence(in) ? in->sequence_m : in->map->route_sample_m;
+}
+
+static void write_loads(FILE *fp, const rf_loadmap *m, const char *indent) {
+    for (size_t k = 0; k < m->n_loads; k++) {
+        fprintf(fp, "%s\n%s{\"channel\": ", k ? "," : "", indent);
+        rf_json_string(fp, m->loads[k].channel);
+        rf_json_key_string(fp, ", \"load_case\": ", m->loads[k].load_case);
+        rf_json_key_number(fp, ", \"p_fea_si\": ", m->loads[k].p_fea_si, 10);
+        fprintf(fp, "}");
+    }
+}
+
+/* A sequence's records, each with its provenance and load map. */
+static void write_records(FILE *fp, const rf_fatigue_results_input *in) {
+    fprintf(fp, ",\n  \"sequence_m\": ");
+    rf_json_number(fp, in->sequence_m, 10);
+    fprintf(fp, ",\n  \"records\": [");
+    for (size_t r = 0; r < in->n_records; r++) {
+        const rf_fatigue_record_provenance *p = &in->records[r];
+        fprintf(fp, "%s\n    {\"record\": %zu, \"case_id\": ", r ? "," : "", r + 1);
+        rf_json_string(fp, p->case_id);
+        rf_json_key_string(fp, ", \"case_file\": ", p->case_file);
+        fprintf(fp, ", \"seed\": %llu, \"channels_source\": ", (unsigned long long)p->seed);
+        rf_json_string(fp, p->source);
+        rf_json_key_string(fp, ", \"stress_file\": ", p->stress_path);
+        rf_json_key_string(fp, ", \"load_map\": ", p->map->path);
+        rf_json_key_number(fp, ", \"route_sample_m\": ", p->map->route_sample_m, 10);
+        rf_json_key_number(fp, ", \"output_rate_hz\": ", p->rate_hz, 10);
+        rf_json_key_number(fp, ", \"t_first_s\": ", p->t_first_s, 10);
+        fprintf(fp, ", \"samples\": %zu, \"loads\": [", p->n_samples);
+        write_loads(fp, p->map, "      ");
+        fprintf(fp, "]}");
+    }
+    fprintf(fp, "\n  ]");
+}
+
 static int write_summary(const rf_fatigue_results_input *in, const rf_fatigue_node_result *worst,
                          size_t n_nodes, rf_error *err) {
     const rf_stress_field *f = in->field;
@@ -96,19 +144,15 @@ static int write_summary(const rf_fatigue_results_input *in, const rf_fatigue_no
         ",\n  \"criterion\": \"%s\",\n  \"residue\": \"%s\",\n  \"miner\": \"%s\",\n  \"route_sample_m\": ",
         rf_criterion_name(m->criterion), m->residue == RF_RESIDUE_HALF ? "half" : "repeated",
         miner_name(m->miner));
-    rf_json_number(fp, m->route_sample_m, 10);
+    rf_json_number(fp, repeat_m(in), 10); /* a sequence: its total distance */
     rf_json_key_number(fp, ",\n  \"output_rate_hz\": ", in->rate_hz, 10);
     rf_json_key_number(fp, ",\n  \"t_first_s\": ", in->t_first_s, 10);
     fprintf(fp, ",\n  \"samples\": %zu,\n  \"result_points\": %zu,\n  \"nodes\": %zu,\n  \"loads\": [",
             in->n_samples, f->n_points, n_nodes);
-    for (size_t k = 0; k < m->n_loads; k++) {
-        fprintf(fp, "%s\n    {\"channel\": ", k ? "," : "");
-        rf_json_string(fp, m->loads[k].channel);
-        rf_json_key_string(fp, ", \"load_case\": ", m->loads[k].load_case);
-        rf_json_key_number(fp, ", \"p_fea_si\": ", m->loads[k].p_fea_si, 10);
-        fprintf(fp, "}");
-    }
-    fprintf(fp, "\n  ],\n  \"sn_curves\": [");
+    write_loads(fp, m, "    ");
+    fprintf(fp, "\n  ]");
+    if (is_sequence(in)) write_records(fp, in);
+    fprintf(fp, ",\n  \"sn_curves\": [");
     for (size_t j = 0; j < m->n_sn; j++) {
         const rf_sn_curve *c = &in->curves[j];
         fprintf(fp, "%s\n    {\"element_set\": ", j ? "," : "");
@@ -138,7 +182,7 @@ static int write_summary(const rf_fatigue_results_input *in, const rf_fatigue_no
         rf_json_key_number(fp, ", \"damage_per_repeat\": ", worst->damage, 10);
         rf_json_key_number(fp, ", \"life_repeats\": ", worst->life_repeats, 10);
         rf_json_key_number(fp, ", \"life_km\": ", worst->life_km, 10);
-        rf_json_key_string(fp, ", \"dominant_channel\": ", m->loads[worst->dominant].channel);
+        rf_json_key_string(fp, ", \"dominant_channel\": ", channel_name(in, worst->dominant));
         fprintf(fp, "}");
     }
     fprintf(fp, "\n}\n");
@@ -183,8 +227,7 @@ int rf_fatigue_results_write(const rf_fatigue_results_input *in, rf_fatigue_summ
                 first = 0;
             }
         }
-        best.life_km =
-            best.life_repeats * m->route_sample_m / 1000.0; /* life in km = repeats x sample length */
+        best.life_km = best.life_repeats * repeat_m(in) / 1000.0; /* life in km = repeats x sample length */
         best.dominant = rf_fatigue_engine_dominant_channel(in->engine, best.point);
         nodes[n_nodes++] = best;
         i = j;
@@ -218,7 +261,7 @@ int rf_fatigue_results_write(const rf_fatigue_results_input *in, rf_fatigue_summ
         fprintf(out.fp, "%lld,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%s,%s,%s\n", (long long)nodes[i].node,
                 f->xyz_m[3 * p], f->xyz_m[3 * p + 1], f->xyz_m[3 * p + 2], nodes[i].damage,
                 nodes[i].life_repeats, nodes[i].life_km, rf_surface_name((rf_surface)f->surface[p]),
-                f->set_names[f->set_index[p]], m->loads[nodes[i].dominant].channel);
+                f->set_names[f->set_index[p]], channel_name(in, nodes[i].dominant));
     }
     if (commit_out(&out, err)) goto done;
     qsort(nodes, n_nodes, sizeof *nodes, by_life);
@@ -230,7 +273,7 @@ int rf_fatigue_results_write(const rf_fatigue_results_input *in, rf_fatigue_summ
         fprintf(out.fp, "%zu,%lld,%.9g,%.9g,%.9g,%s,%s,%.9g,%.9g,%.9g,%s\n", i + 1, (long long)nodes[i].node,
                 f->xyz_m[3 * p], f->xyz_m[3 * p + 1], f->xyz_m[3 * p + 2],
                 rf_surface_name((rf_surface)f->surface[p]), f->set_names[f->set_index[p]], nodes[i].damage,
-                nodes[i].life_repeats, nodes[i].life_km, m->loads[nodes[i].dominant].channel);
+                nodes[i].life_repeats, nodes[i].life_km, channel_name(in, nodes[i].dominant));
     }
     if (commit_out(&out, err)) goto done;
     if (n_nodes) *worst = nodes[0];
@@ -250,7 +293,7 @@ done:
         sum->worst_node = worst->node;
         sum->worst_surface = rf_surface_name((rf_surface)f->surface[p]);
         sum->worst_element_set = f->set_names[f->set_index[p]];
-        sum->worst_channel = m->loads[worst->dominant].channel;
+        sum->worst_channel = channel_name(in, worst->dominant);
     }
     free(damage), free(order), free(nodes);
     return rc;

@@ -4,7 +4,8 @@
 CPPFLAGS += -Icore/fatigue/include
 FATIGUE_LIB_SRC := core/fatigue/rainflow.c core/fatigue/sn_curve.c core/fatigue/equivalent.c \
   core/fatigue/stress_field.c core/fatigue/stress_csv.c core/fatigue/stress_binary.c \
-  core/fatigue/fatigue_engine.c core/fatigue/fatigue_sink.c core/fatigue/fatigue_results.c \
+  core/fatigue/fatigue_engine.c core/fatigue/fatigue_sink.c core/fatigue/sequence_check.c \
+  core/fatigue/fatigue_results.c \
   core/fatigue/channels_csv.c core/fatigue/loadmap.cpp core/fatigue/signal_text.cpp
 FATIGUE_LIB := $(BUILD)/lib/librailflex_fatigue.a
 FATIGUE_LIB_OBJ := $(patsubst %,$(BUILD)/obj/%.o,$(FATIGUE_LIB_SRC))

@@ -1,11 +1,11 @@
 # tests/fatigue: the fatigue library's tests (issue 6 tests 1-5), the end-to-end runs through the consumer,
 # bad input, live against log; valgrind in check-all; the benchmark.
-FATIGUE_TEST_NAMES := rainflow sn_damage equivalent engine formats
+FATIGUE_TEST_NAMES := rainflow sn_damage equivalent engine formats sequence
 $(BUILD)/tests/fatigue/test_%: $(BUILD)/obj/tests/fatigue/test_%.c.o $(FATIGUE_LIB) $(COMMON_LIB)
 	@mkdir -p $(dir $@)
 	$(CXX) $< $(FATIGUE_LIB) $(FATIGUE_LDLIBS) -o $@
 TESTS += $(patsubst %,$(BUILD)/tests/fatigue/test_%,$(FATIGUE_TEST_NAMES)) tests/fatigue/end_to_end.sh tests/fatigue/bad_input.sh \
-  tests/fatigue/hardening.sh \
+  tests/fatigue/hardening.sh tests/fatigue/sequence.sh \
   tests/fatigue/live_vs_log.sh
 CHECK_ALL_TESTS += tests/fatigue/valgrind.sh
 

@@ -19,6 +19,7 @@
 #include "railflex/result_set.h"
 #include "railflex/channels_csv.h"
 #include "live_status.h"
+#include "records.h"
 #include "railflex/lcm_consumer.h"
 #include "railflex/fatigue_sink.h"
 #include "railflex/loadmap.h"
@@ -35,20 +36,28 @@
 #define EXIT_FAILED RF_EXIT_FAILED
 
 static void usage(FILE *fp) {
-    fprintf(fp,
-            "usage:\n"
-            "  railflex fatigue --stresses FILE --loadmap MAP.toml (--channels DIR/channels.csv | --log "
-            "DIR/run.lcmlog |\n"
-            "                   --lcm URL) [--out DIR] [--threads N] [--case ID] [--start-timeout S] "
-            "[--idle-timeout S]\n"
-            "      live (--lcm): also publishes railflex.fatigue_status_t on RAILFLEX/<case>/FATIGUE once a "
-            "second\n"
-            "  railflex fatigue rainflow --in signal.txt [--residue repeated|half] --out cycles.csv\n"
-            "  railflex fatigue damage --in signal.txt --sn EN1993:71 [--miner "
-            "curve|elementary|original|haibach]\n"
-            "                          [--residue repeated|half] [--unit MPa|Pa]\n"
-            "  railflex fatigue convert --in STRESSES --out STRESSES (.csv: CSV form, else the binary form)\n"
-            "See docs/fatigue.md for the file formats and keys.\n");
+    fprintf(
+        fp,
+        "usage:\n"
+        "  railflex fatigue --stresses FILE --loadmap MAP.toml (--channels DIR/channels.csv | --log "
+        "DIR/run.lcmlog |\n"
+        "                   --lcm URL) [--out DIR] [--threads N] [--case ID] [--start-timeout S] "
+        "[--idle-timeout S]\n"
+        "      live (--lcm): also publishes railflex.fatigue_status_t on RAILFLEX/<case>/FATIGUE once a "
+        "second\n"
+        "  railflex fatigue --stresses S1 --loadmap M1 --log L1 [--stresses S2] [--loadmap M2] --log L2 ... "
+        "--out DIR\n"
+        "      a sequence of records (e.g. loaded, then empty) counted as one stress history: each --log or "
+        "--channels\n"
+        "      takes the --stresses and --loadmap before it (else the previous record's); life in repeats of "
+        "the\n"
+        "      whole sequence and in km of its total distance\n"
+        "  railflex fatigue rainflow --in signal.txt [--residue repeated|half] --out cycles.csv\n"
+        "  railflex fatigue damage --in signal.txt --sn EN1993:71 [--miner "
+        "curve|elementary|original|haibach]\n"
+        "                          [--residue repeated|half] [--unit MPa|Pa]\n"
+        "  railflex fatigue convert --in STRESSES --out STRESSES (.csv: CSV form, else the binary form)\n"
+        "See docs/fatigue.md for the file formats and keys.\n");
 }
 
 /* Value of option `name` in argv, or NULL. Marks it used. */
@@ -379,15 +388,81 @@ static int feed_lcm(const char *url, const char *log, const char *case_id, doubl
     return rc ? -1 : 0;
 }
 
+/* The stress fields and load maps of the records, each file read once (records may share one). */
+typedef struct record_inputs {
+    size_t n;
+    rf_stress_field field[FATIGUE_MAX_RECORDS];
+    rf_loadmap map[FATIGUE_MAX_RECORDS];
+    size_t field_of[FATIGUE_MAX_RECORDS], map_of[FATIGUE_MAX_RECORDS]; /* record -> the one that read it */
+    int field_read[FATIGUE_MAX_RECORDS], map_read[FATIGUE_MAX_RECORDS];
+} record_inputs;
+
+static void free_inputs(record_inputs *in) {
+    for (size_t r = 0; r < in->n; r++) {
+        if (in->field_read[r]) rf_stress_field_free(&in->field[r]);
+        if (in->map_read[r]) rf_loadmap_free(&in->map[r]);
+    }
+}
+
+static int read_inputs(const fatigue_record_args *rec, size_t n, record_inputs *in, rf_error *err) {
+    memset(in, 0, sizeof *in);
+    in->n = n;
+    for (size_t r = 0; r < n; r++) {
+        size_t f = r, m = r;
+        for (size_t q = 0; q < r; q++) {
+            if (f == r && strcmp(rec[q].stresses, rec[r].stresses) == 0) f = in->field_of[q];
+            if (m == r && strcmp(rec[q].loadmap, rec[r].loadmap) == 0) m = in->map_of[q];
+        }
+        in->field_of[r] = f, in->map_of[r] = m;
+        if (f == r) {
+            if (rf_stress_field_read(rec[r].stresses, &in->field[r], err)) return -1;
+            in->field_read[r] = 1;
+        }
+        if (m == r) {
+            if (rf_loadmap_read(rec[r].loadmap, &in->map[r], err)) return -1;
+            in->map_read[r] = 1;
+        }
+    }
+    return 0;
+}
+
+/* A sequence's records before anything is read: each has stresses and a load map, each input is readable. */
+static int check_records(const fatigue_record_args *rec, size_t n) {
+    for (size_t r = 0; r < n; r++) {
+        const char *what[] = {"--stresses", "--loadmap", rec[r].log ? "--log" : "--channels"};
+        const char *path[] = {rec[r].stresses, rec[r].loadmap, rec[r].log ? rec[r].log : rec[r].channels};
+        for (int k = 0; k < 3; k++) {
+            if (!path[k]) {
+                fprintf(
+                    stderr,
+                    "railflex fatigue: record %zu has no %s (give it before the first --log or --channels)\n",
+                    r + 1, what[k]);
+                return EXIT_USAGE;
+            }
+            FILE *fp = fopen(path[k], "rb");
+            if (!fp) {
+                fprintf(stderr, "railflex fatigue: record %zu: %s %s: cannot read: %s\n", r + 1, what[k],
+                        path[k], strerror(errno));
+                return EXIT_INPUT;
+            }
+            fclose(fp);
+        }
+    }
+    return 0;
+}
+
 static int cmd_compute(int argc, char **argv) {
     char used[256] = {0};
     used[0] = 1;
-    const char *stresses = option(argc, argv, used, "--stresses"),
-               *map_path = option(argc, argv, used, "--loadmap");
-    const char *channels = option(argc, argv, used, "--channels"), *out = option(argc, argv, used, "--out");
+    fatigue_record_args rec[FATIGUE_MAX_RECORDS];
+    int n_rec = fatigue_parse_records(argc, argv, used, rec, FATIGUE_MAX_RECORDS);
+    if (n_rec < 0) return EXIT_USAGE;
+    size_t n_records = (size_t)n_rec;
+    const char *stresses = rec[0].stresses, *map_path = rec[0].loadmap;
+    const char *channels = rec[0].channels, *out = option(argc, argv, used, "--out");
     const char *threads = option(argc, argv, used, "--threads"),
                *case_id = option(argc, argv, used, "--case");
-    const char *lcm_url = option(argc, argv, used, "--lcm"), *log = option(argc, argv, used, "--log");
+    const char *lcm_url = option(argc, argv, used, "--lcm"), *log = rec[0].log;
     double start_timeout_s = 0, idle_timeout_s = 10;
     const char *start_timeout = option(argc, argv, used, "--start-timeout"),
                *idle_timeout = option(argc, argv, used, "--idle-timeout");
@@ -395,7 +470,25 @@ static int cmd_compute(int argc, char **argv) {
     if (parse_seconds("--start-timeout", start_timeout, &start_timeout_s) ||
         parse_seconds("--idle-timeout", idle_timeout, &idle_timeout_s))
         return EXIT_INPUT;
-    if (!stresses || !map_path || (!!channels + !!lcm_url + !!log) != 1) {
+    if (n_records > 1) {
+        /* a sequence: logs or CSVs, one run each, into a folder of its own */
+        const char *bad = lcm_url   ? "--lcm (a live stream is one record)"
+                          : case_id ? "--case (each log's first run is its record)"
+                                    : NULL;
+        if (bad) {
+            fprintf(stderr, "railflex fatigue: a sequence of %zu records takes no %s\n", n_records, bad);
+            return EXIT_USAGE;
+        }
+        if (!out) {
+            fprintf(stderr,
+                    "railflex fatigue: a sequence of %zu records needs --out DIR (its life is none of the "
+                    "records' own)\n",
+                    n_records);
+            return EXIT_USAGE;
+        }
+        int rc = check_records(rec, n_records);
+        if (rc) return rc;
+    } else if (!stresses || !map_path || (!!channels + !!lcm_url + !!log) != 1) {
         fprintf(stderr, "railflex fatigue: --stresses, --loadmap and exactly one of --channels, --log, --lcm "
                         "are required (see railflex fatigue --help)\n");
         return EXIT_USAGE;
@@ -423,29 +516,25 @@ static int cmd_compute(int argc, char **argv) {
      * earlier files removed) is never cut half-way; the program stops at the next check */
     if (!lcm_url) catch_stop_signals();
     rf_error err = {{0}};
-    rf_stress_field field;
-    rf_loadmap map;
-    if (rf_stress_field_read(stresses, &field, &err)) {
+    static record_inputs inputs;
+    rf_fatigue_record records[FATIGUE_MAX_RECORDS];
+    char sources[FATIGUE_MAX_RECORDS][4200];
+    if (read_inputs(rec, n_records, &inputs, &err)) {
         fprintf(stderr, "railflex fatigue: %s\n", err.text);
+        free_inputs(&inputs);
         return EXIT_INPUT;
     }
-    if (rf_loadmap_read(map_path, &map, &err)) {
-        fprintf(stderr, "railflex fatigue: %s\n", err.text);
-        rf_stress_field_free(&field);
-        return EXIT_INPUT;
+    for (size_t r = 0; r < n_records; r++) {
+        const char *kind = rec[r].channels ? "channels" : rec[r].log ? "log" : "lcm";
+        const char *from = rec[r].channels ? rec[r].channels : rec[r].log ? rec[r].log : lcm_url;
+        snprintf(sources[r], sizeof sources[r], "%s %s", kind, from);
+        records[r] = (rf_fatigue_record){&inputs.field[inputs.field_of[r]], &inputs.map[inputs.map_of[r]],
+                                         rec[r].stresses, sources[r]};
     }
-    char source[4200];
-    snprintf(source, sizeof source, "%s %s",
-             channels ? "channels"
-             : log    ? "log"
-                      : "lcm",
-             channels ? channels
-             : log    ? log
-                      : lcm_url);
-    rf_fatigue_options opt = {out_dir, stresses, source, n_threads};
+    rf_fatigue_options opt = {out_dir, stresses, sources[0], n_threads};
     rf_sink sink;
     int rc = EXIT_INPUT;
-    if (rf_fatigue_sink_create(&field, &map, &opt, &sink, &err)) {
+    if (rf_fatigue_sequence_sink_create(records, n_records, &opt, &sink, &err)) {
         fprintf(stderr, "railflex fatigue: %s\n", err.text);
         goto done_map;
     }
@@ -476,17 +565,28 @@ static int cmd_compute(int argc, char **argv) {
         goto done_map;
     }
     rf_lcm_stream_report report;
-    memset(&report, 0, sizeof report);
     stop_sink stop;
     rf_sink guarded = stop_sink_wrap(&stop, &sink);
-    int feed_rc = channels ? rf_channels_csv_feed(channels, out_dir, &guarded, &err)
-                           : feed_lcm(lcm_url, log, case_id, start_timeout_s, idle_timeout_s,
-                                      lcm_url ? &sink : &guarded, &field, &report, &err);
     rf_fatigue_summary sum;
-    rf_fatigue_sink_summary(&sink, &sum);
+    int feed_rc = 0;
+    /* the records one after another into the same sink; a record that does not complete ends the sequence */
+    for (size_t r = 0; r < n_records; r++) {
+        memset(&report, 0, sizeof report);
+        feed_rc = rec[r].channels ? rf_channels_csv_feed(rec[r].channels, out_dir, &guarded, &err)
+                                  : feed_lcm(lcm_url, rec[r].log, case_id, start_timeout_s, idle_timeout_s,
+                                             lcm_url ? &sink : &guarded, &inputs.field[0], &report, &err);
+        rf_fatigue_sink_summary(&sink, &sum);
+        if (feed_rc || sum.records_done != r + 1) break;
+    }
     /* a signal's own message says it all (the stream's problems would only list what was left unread) */
     int interrupted = stop_requested != 0;
-    if (feed_rc && !(interrupted && stop.stopped)) fprintf(stderr, "railflex fatigue: %s\n", err.text);
+    if (feed_rc && !(interrupted && stop.stopped)) {
+        if (n_records > 1)
+            fprintf(stderr, "railflex fatigue: record %zu of %zu (%s): %s\n", sum.records_done + 1, n_records,
+                    sources[sum.records_done < n_records ? sum.records_done : 0], err.text);
+        else
+            fprintf(stderr, "railflex fatigue: %s\n", err.text);
+    }
     if (!channels && report.problems[0] && !interrupted)
         fprintf(stderr, "railflex fatigue: stream problems:\n%s", report.problems);
     if (!sum.began) {
@@ -521,11 +621,19 @@ static int cmd_compute(int argc, char **argv) {
                     why, out_dir, FATIGUE_SET_MARKER);
         rc = EXIT_INCOMPLETE;
     } else if (feed_rc == 0) {
-        printf("%zu nodes (%zu result points), %zu samples: shortest life %.6g repeats = %.6g km at node "
-               "%lld (%s, %s), "
-               "dominant channel %s\n",
-               sum.n_nodes, sum.n_points, sum.n_samples, sum.worst_life_repeats, sum.worst_life_km,
-               (long long)sum.worst_node, sum.worst_surface, sum.worst_element_set, sum.worst_channel);
+        if (n_records > 1)
+            printf(
+                "sequence of %zu records (%.9g m): %zu nodes (%zu result points), %zu samples: shortest life "
+                "%.6g repeats of the sequence = %.6g km at node %lld (%s, %s), dominant channel %s\n",
+                n_records, sum.sequence_m, sum.n_nodes, sum.n_points, sum.n_samples, sum.worst_life_repeats,
+                sum.worst_life_km, (long long)sum.worst_node, sum.worst_surface, sum.worst_element_set,
+                sum.worst_channel);
+        else
+            printf("%zu nodes (%zu result points), %zu samples: shortest life %.6g repeats = %.6g km at node "
+                   "%lld (%s, %s), "
+                   "dominant channel %s\n",
+                   sum.n_nodes, sum.n_points, sum.n_samples, sum.worst_life_repeats, sum.worst_life_km,
+                   (long long)sum.worst_node, sum.worst_surface, sum.worst_element_set, sum.worst_channel);
         printf("results: %s/%s, %s/%s, %s/%s\n", out_dir, RF_FATIGUE_NODES_FILE, out_dir,
                RF_FATIGUE_HOTSPOTS_FILE, out_dir, RF_FATIGUE_SUMMARY_FILE);
         rc = 0;
@@ -543,8 +651,7 @@ static int cmd_compute(int argc, char **argv) {
     }
     sink.destroy(sink.self);
 done_map:
-    rf_loadmap_free(&map);
-    rf_stress_field_free(&field);
+    free_inputs(&inputs);
     if (!lcm_url) die_of_stop_signal(); /* channels and log: after the cleanup, die of the signal */
     return rc;
 }

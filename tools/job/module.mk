@@ -7,7 +7,7 @@ $(BUILD)/libexec/railflex/job_plot_loads.py: tools/job/job_plot_loads.py
 	@mkdir -p $(dir $@)
 	install -m 755 $< $@
 PROGRAMS += $(BUILD)/libexec/railflex/railflex-job
-TESTS += tests/job/test_job.sh tests/job/test_job_fe.sh tests/job/test_job_empty.sh
+TESTS += tests/job/test_job.sh tests/job/test_job_fe.sh tests/job/test_job_empty.sh tests/job/test_job_round_trip.sh
 CHECK_ALL_TESTS += tests/job/check_c80b_route.sh
 $(BUILD)/libexec/railflex/railflex-job: $(BUILD)/libexec/railflex/job_distance.py $(BUILD)/libexec/railflex/job_case.py
 $(BUILD)/libexec/railflex/job_distance.py $(BUILD)/libexec/railflex/job_case.py: $(BUILD)/libexec/railflex/%: tools/job/%
@@ -39,3 +39,8 @@ $(JOB_CASE_DIR)/%: cases/c80b/%
 	@mkdir -p $(dir $@)
 	cp $< $@
 DATA_FILES += $(JOB_CASE_DIR)/ride.toml $(JOB_CASE_DIR)/ride_empty.toml $(JOB_CASE_DIR)/route_sample.toml $(JOB_CASE_DIR)/make_body.py $(JOB_CASE_DIR)/fe/make_c80b_fe.py
+# --round-trip (docs/job.md "A round trip"): the two jobs' lives beside the one-history count
+$(BUILD)/libexec/railflex/railflex-job: $(BUILD)/libexec/railflex/job_round_trip.py
+$(BUILD)/libexec/railflex/job_round_trip.py: tools/job/job_round_trip.py
+	@mkdir -p $(dir $@)
+	install -m 755 $< $@

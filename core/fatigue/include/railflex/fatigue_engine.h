@@ -38,14 +38,28 @@ int rf_fatigue_engine_create(const rf_fatigue_engine_setup *setup, rf_fatigue_en
  * The loads must be finite (the caller checks, naming the channel). 0 ok, -1 with a message. */
 int rf_fatigue_engine_push(rf_fatigue_engine *e, const double *loads, size_t stride, size_t n, rf_error *err);
 
+/* A sequence of records counted as one history (docs/fatigue.md, "A sequence of records"): from here on the
+ * pushed loads are those of the next record, superposed with its own stresses and load cases (setup's field,
+ * n_channels, channel_case, channel_p_fea), while every counter goes on where the last record left it (its
+ * turning points, residue and damage), so that the cycles across the records' junction and the sequence's
+ * largest cycle are counted. Point p of the engine is point field_point[p] of setup->field (NULL: the same
+ * index, and the same number of points). The criterion and residue mode must be the first record's; the
+ * S-N curves stay the first record's (setup's curves and point_curve are not read: the caller checks that
+ * the record gives every point the same curve). Channel indices (rf_fatigue_engine_dominant_channel) then
+ * run over the whole sequence: the first record's 0 .. K1-1, the next K1 .., and so on. 0 ok, -1 with a
+ * message (the engine unchanged). */
+int rf_fatigue_engine_next_record(rf_fatigue_engine *e, const rf_fatigue_engine_setup *setup,
+                                  const size_t *field_point, rf_error *err);
+
 /* Closes every residue as the residue mode says and adds its damage. After this, damage is the damage
- * of one repeat of the pushed history. 0 ok, -1 with a message. */
+ * of one repeat of the pushed history (of a sequence: of the whole sequence). 0 ok, -1 with a message. */
 int rf_fatigue_engine_finish(rf_fatigue_engine *e, rf_error *err);
 
 /* Damage of the closed cycles so far (after finish: of one repeat) per point: the worst of its planes. */
 void rf_fatigue_engine_damage(const rf_fatigue_engine *e, double *damage_per_point);
 
-/* Index of the channel whose range of load moves the point's stress most: argmax_k
+/* Index of the channel whose range of load moves the point's stress most (of a sequence: over every record,
+ * an earlier record winning a tie; the index runs over the whole sequence): argmax_k
  * von_mises(sigma_k / P_FEA,k) * (max_t P_k - min_t P_k). */
 size_t rf_fatigue_engine_dominant_channel(const rf_fatigue_engine *e, size_t point);
 
