@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include "case_frame.hpp"
 #include "railflex/toml_depth.h"
 #include "railflex/toml_keys.hpp"
 #include "util.hpp"
@@ -233,7 +234,9 @@ static std::string override_hint(const toml::value &root, const std::vector<std:
     }
     static const std::map<std::string, std::vector<std::string>> core_keys = {
         {"case", {"id", "description", "seed", "gravity_m_per_s2"}},
-        {"frame", {"speed_m_per_s", "speed_kmh", "s0_m"}},
+        {"frame",
+         {"speed_m_per_s", "speed_kmh", "s0_m", "accel_m_per_s2", "accel_kmh_per_s", "ramp_start_s",
+          "end_speed_m_per_s", "end_speed_kmh"}},
         {"integrator",
          {"method", "rtol", "atol", "max_step_s", "initial_step_s", "max_steps", "jacobian", "t_end_s",
           "distance_m"}},
@@ -397,12 +400,7 @@ Case load_case(const std::string &path, const std::vector<std::string> &override
     }
     if (top.has("frame")) {
         TableReader t(top.raw("frame"), "[frame]");
-        if (t.has("speed_m_per_s") && t.has("speed_kmh"))
-            t.fail("speed_kmh", "either speed_m_per_s or speed_kmh, not both");
-        c.speed_m_per_s = t.number("speed_m_per_s", "m/s", false, 0, 0, 200);
-        if (t.has("speed_kmh")) c.speed_m_per_s = t.number("speed_kmh", "km/h", false, 0, 0, 720) / 3.6;
-        c.s0_m = t.number("s0_m", "m", false, 0, -HUGE_VAL, HUGE_VAL);
-        t.finish();
+        read_frame(t, c.frame);
     } else {
         top.known("frame");
     }
@@ -424,8 +422,16 @@ Case load_case(const std::string &path, const std::vector<std::string> &override
         if (has_t) I.t_end_s = t.number("t_end_s", "s", true, 0, 0, HUGE_VAL, true);
         if (has_d) {
             double d = t.number("distance_m", "m", true, 0, 0, HUGE_VAL, true);
-            if (c.speed_m_per_s <= 0) t.fail("distance_m", "t_end_s when [frame] speed is zero");
-            I.t_end_s = d / c.speed_m_per_s;
+            const FrameProfile &f = c.frame;
+            if (!f.ramps()) {
+                if (f.v0_m_per_s <= 0) t.fail("distance_m", "t_end_s when [frame] speed is zero");
+                I.t_end_s = d / f.v0_m_per_s; // as before profiles: constant-speed runs unchanged
+            } else {
+                I.t_end_s = f.time_at_distance(d);
+                if (!std::isfinite(I.t_end_s))
+                    t.fail("distance_m", format("a distance the [frame] covers: it stops after %.6g m",
+                                                f.distance_at(f.ramp_end_s) - f.s0_m));
+            }
         }
         t.finish();
     }

@@ -126,8 +126,12 @@ int Model::track_at(double s, rf_track_point *out, rf_error *err) {
 // Frame kinematics. The frame's rotation is R_F = Rz(heading) Rx(-cant) (cant positive raising the right
 // rail, i.e. a negative roll about x). With psi' = v*kappa and rho = -cant, rho' = -v*dcant/ds:
 //   w_F = [rho', sin(rho) psi', cos(rho) psi']   (frame axes; derivative of Rz Rx, Shabana eq. 2.117)
-//   a_O = v^2 kappa towards the curve centre, in frame axes [0, cos(rho), -sin(rho)] v^2 kappa (v constant)
+//   a_O = a along the track plus v^2 kappa towards the curve centre: in frame axes
+//         [a, cos(rho) v^2 kappa, -sin(rho) v^2 kappa]   (a = dv/dt of the [frame] profile)
 //   g_F = R_F^T [0, 0, -g] = [0, -g sin(rho), -g cos(rho)]
+// and, with v varying, psi'' = a kappa + v^2 dkappa/ds and rho'' = -a dcant/ds - v^2 d2cant/ds2 (the last
+// zero almost everywhere: cant is at most piecewise linear along s). The terms in a are added only where
+// a != 0, so that a constant-speed run computes exactly what it did before profiles existed.
 int Model::frame_state(double t, FrameState &fs) {
     // A pure function of t: kept for the finite-difference Jacobian's evaluations and the Newton iterations
     // at one time (each track_at samples the irregularities).
@@ -137,7 +141,7 @@ int Model::frame_state(double t, FrameState &fs) {
     }
     rf_error err;
     err.text[0] = '\0';
-    double s = distance_at(t), v = case_.speed_m_per_s;
+    double s = distance_at(t), v = speed_at(t), a = frame_accel(t);
     int rc = track_at(s, &fs.track, &err);
     if (rc != 0) {
         last_error_ = format("track at s = %.3f m: %s", s, err.text[0] ? err.text : "track_eval failed");
@@ -146,16 +150,17 @@ int Model::frame_state(double t, FrameState &fs) {
     const rf_track_point &tp = fs.track;
     double rho = -tp.cant_rad, drho = -v * tp.dcant_ds_rad_per_m;
     double dpsi = v * tp.curvature_1_per_m, ddpsi = v * v * tp.dcurvature_ds_1_per_m2;
+    if (a != 0) ddpsi += a * tp.curvature_1_per_m;
     double cr = cos(rho), sr = sin(rho), g = case_.gravity_m_per_s2;
     fs.omega[0] = drho;
     fs.omega[1] = sr * dpsi;
     fs.omega[2] = cr * dpsi;
-    fs.domega[0] =
-        0; // cant is at most piecewise linear along s: its second derivative is zero almost everywhere
+    fs.domega[0] = 0; // at constant speed: cant is at most piecewise linear along s (d2cant/ds2 = 0)
+    if (a != 0) fs.domega[0] = -a * tp.dcant_ds_rad_per_m;
     fs.domega[1] = cr * drho * dpsi + sr * ddpsi;
     fs.domega[2] = -sr * drho * dpsi + cr * ddpsi;
     double an = v * v * tp.curvature_1_per_m;
-    fs.accel_origin[0] = 0;
+    fs.accel_origin[0] = a;
     fs.accel_origin[1] = cr * an;
     fs.accel_origin[2] = -sr * an;
     fs.gravity[0] = 0;
@@ -163,6 +168,19 @@ int Model::frame_state(double t, FrameState &fs) {
     fs.gravity[2] = -g * cr;
     frame_memo_ = fs, frame_memo_t_ = t, frame_memo_valid_ = true;
     return 0;
+}
+
+void Model::set_frame_interval(double t_from) {
+    const FrameProfile &f = case_.frame;
+    frame_accel_phase_ = f.ramps() && t_from >= f.ramp_start_s && t_from < f.ramp_end_s ? f.accel_m_per_s2 : 0.0;
+    frame_memo_valid_ = false; // the frame's state at a corner time differs between the phases
+    base_valid_ = false;
+}
+
+rf_eval_in Model::eval_in(double t, const rf_marker_state *markers, size_t n_markers, const double *states,
+                          int want_channels) const {
+    rf_eval_in in{t, distance_at(t), speed_at(t), markers, n_markers, states, want_channels, frame_accel(t)};
+    return in;
 }
 
 int Model::rhs(double t, const double *y, double *ydot) {
@@ -203,7 +221,7 @@ int Model::commit(double t, const double *y) {
         mstate_.resize(std::max<size_t>(nm, 1));
         for (size_t i = 0; i < nm; ++i)
             marker_state(markers_[e.markers[i]], kin_, mstate_[i]);
-        rf_eval_in in{t, distance_at(t), case_.speed_m_per_s, mstate_.data(), nm, states + e.state_offset, 0};
+        rf_eval_in in = eval_in(t, mstate_.data(), nm, states + e.state_offset, 0);
         rf_error err;
         err.text[0] = '\0';
         int rc = e.kind->commit(e.self, &in, &err);
@@ -321,8 +339,7 @@ int Model::evaluate(double t, const double *y, double *ydot, double *chan, const
                                      markers_[e.markers[i]].name.c_str());
                 return rc;
             }
-        rf_eval_in in{t,  distance_at(t),          case_.speed_m_per_s, mstate_.data(),
-                      nm, states + e.state_offset, chan != nullptr};
+        rf_eval_in in = eval_in(t, mstate_.data(), nm, states + e.state_offset, chan != nullptr);
         rf_eval_out out{(double(*)[3])eforce_.data(), (double(*)[3])etorque_.data(), dstates + e.state_offset,
                         chan ? chan + chan_at : nullptr};
         rf_error err;
@@ -439,6 +456,11 @@ int Model::evaluate(double t, const double *y, double *ydot, double *chan, const
             for (int c = 0; c < 3; ++c)
                 o[12 + c] = b.coord[c] >= 0 ? qdd[c] : 0.0;
         }
+    }
+    if (chan) {
+        chan[frame_chan_offset_] = distance_at(t);
+        chan[frame_chan_offset_ + 1] = speed_at(t);
+        chan[frame_chan_offset_ + 2] = frame_accel(t);
     }
     for (size_t i = 0; i < 2 * n_q_; ++i)
         if (!std::isfinite(ydot[i])) {

@@ -82,7 +82,7 @@ Model::Model(const Case &c, PluginRegistry &plugins) : case_(c) {
                     "' sits at a node of a plugin body; joints there are not supported yet (connect it "
                     "through a stiff element)");
     }
-    // Body channels first, then element channels in case order.
+    // Body channels first, then element channels in case order, plugin bodies' and the frame's (below).
     static const char *pos_names[6] = {"pos.x", "pos.y", "pos.z", "angle.roll", "angle.pitch", "angle.yaw"};
     static const char *vel_names[6] = {"vel.x", "vel.y", "vel.z", "rate.roll", "rate.pitch", "rate.yaw"};
     for (const auto &b : bodies_) {
@@ -110,6 +110,11 @@ Model::Model(const Case &c, PluginRegistry &plugins) : case_(c) {
             for (const auto &cd : b.plugin->channels)
                 channels_.push_back({b.spec.name + "." + cd.name, cd.unit ? cd.unit : "", cd.kind});
         }
+    // The frame along the route last: its distance, speed and acceleration ([frame]'s profile).
+    frame_chan_offset_ = channels_.size();
+    channels_.push_back({"frame.s", "m", RF_KIND_DISPLACEMENT});
+    channels_.push_back({"frame.speed", "m/s", RF_KIND_VELOCITY});
+    channels_.push_back({"frame.accel", "m/s^2", RF_KIND_ACCELERATION});
     kin_.resize(bodies_.size());
     force_.resize(3 * bodies_.size());
     torque_.resize(3 * bodies_.size());

@@ -148,7 +148,7 @@ int Model::analytic_jacobian(double t, const double *y, std::vector<int> &rows, 
         for (size_t i = 0; i < nm; ++i)
             marker_state(markers_[e.markers[i]], kin_, mstate_[i]);
         std::vector<double> K(nw * nw, 0.0), C(nw * nw, 0.0);
-        rf_eval_in in{t, distance_at(t), case_.speed_m_per_s, mstate_.data(), nm, nullptr, 0};
+        rf_eval_in in = eval_in(t, mstate_.data(), nm, nullptr, 0);
         rf_error err;
         err.text[0] = '\0';
         int rc = e.kind->jacobian(e.self, &in, K.data(), C.data(), &err);

@@ -98,7 +98,28 @@ RunResult run_model(Model &m, const std::vector<rf_sink *> &sinks, const RunOpti
         throw Error(format("the case has co-simulated elements (macro step %.6g s): they need the CVODE "
                            "integrator (integrator.method = \"cvode\")",
                            macro_s));
+    // The [frame] ramp's corners (its start and end, where dv/dt jumps): the integrator stops there exactly
+    // and restarts, as at a macro boundary, instead of cutting its step down to the jump (a BDF step across
+    // it failed its error test until the step was 1e-12 s).
+    std::vector<double> corners;
+    const FrameProfile &fp = m.spec().frame;
+    if (fp.ramps()) {
+        if (I.method == "ida")
+            throw Error("a [frame] ramp (accel_m_per_s2 or accel_kmh_per_s) needs the CVODE integrator "
+                        "(integrator.method = \"cvode\"): the integrator restarts at the ramp's ends");
+        for (double tc : {fp.ramp_start_s, fp.ramp_end_s})
+            if (tc > 0 && tc < t_end) corners.push_back(tc);
+    }
+    size_t corner_k = 0;
+    if (fp.ramps()) m.set_frame_interval(0.0);
     long macro_k = 1;
+    // The next time the integrator must stop at: a macro boundary, a ramp corner, or the end.
+    auto next_stop = [&]() {
+        double ts = t_end;
+        if (macro_s > 0) ts = std::min(ts, macro_k * macro_s);
+        if (corner_k < corners.size()) ts = std::min(ts, corners[corner_k]);
+        return ts;
+    };
     std::unique_ptr<Integrator> integ = make_integrator(m);
     res.jacobian = integ->jacobian_kind();
 
@@ -123,9 +144,11 @@ RunResult run_model(Model &m, const std::vector<rf_sink *> &sinks, const RunOpti
         if (m.commit(0.0, integ->current_state()) != 0) {
             err = m.last_error();
             failed = true;
-        } else if (integ->restart(0.0, std::min(macro_s, t_end), err) != 0) {
+        } else if (integ->restart(0.0, next_stop(), err) != 0) {
             failed = true;
         }
+    } else if (!corners.empty() && integ->restart(0.0, next_stop(), err) != 0) {
+        failed = true;
     }
     // The first sample is the initial state.
     if (!failed && out.add(integ->current_state(), err) != 0) failed = true;
@@ -155,15 +178,20 @@ RunResult run_model(Model &m, const std::vector<rf_sink *> &sinks, const RunOpti
                 break;
             }
         }
-        if (!failed && macro_s > 0 && t >= macro_k * macro_s * (1 - 1e-12) && t < t_end) {
-            // an accepted macro boundary: commit, then restart from the committed state
-            if (m.commit(t, integ->current_state()) != 0) {
+        const bool at_macro = macro_s > 0 && t >= macro_k * macro_s * (1 - 1e-12);
+        const bool at_corner = corner_k < corners.size() && t >= corners[corner_k] * (1 - 1e-12);
+        if (!failed && (at_macro || at_corner) && t < t_end) {
+            // an accepted macro boundary: commit, then restart from the committed state; a ramp corner: restart
+            if (at_macro && m.commit(t, integ->current_state()) != 0) {
                 err = m.last_error();
                 failed = true;
                 break;
             }
-            ++macro_k;
-            if (integ->restart(t, std::min(macro_k * macro_s, t_end), err) != 0) {
+            if (at_macro) ++macro_k;
+            while (corner_k < corners.size() && t >= corners[corner_k] * (1 - 1e-12))
+                ++corner_k;
+            if (at_corner) m.set_frame_interval(corners[corner_k - 1]);
+            if (integ->restart(t, next_stop(), err) != 0) {
                 failed = true;
                 break;
             }

@@ -313,8 +313,9 @@ int granular_commit(void *self, const rf_eval_in *in, rf_error *err) {
     const auto t0 = std::chrono::steady_clock::now();
     try {
         const BoxMotion m = motion_of(in->markers[0]), proxy = motion_of(in->markers[1]);
-        // Gravity less the track-following frame's own acceleration, in frame axes (the frame's rotation
-        // terms, of order (V kappa)^2 r and 2 V kappa v, are left out: docs/cargo.md).
+        // Gravity less the track-following frame's own acceleration, in frame axes: along x the [frame]
+        // profile's dv/dt (ABI 1.4), across the centripetal v^2 kappa (the frame's rotation terms, of order
+        // (V kappa)^2 r and 2 V kappa v, are left out: docs/cargo.md).
         rf_track_point tp;
         rf_error terr;
         const double grav = g->host->gravity_m_per_s2(g->host_ctx);
@@ -325,6 +326,7 @@ int granular_commit(void *self, const rf_eval_in *in, rf_error *err) {
             eff[1] = -grav * sr - cr * an;
             eff[2] = -grav * cr + sr * an;
         }
+        if (g->host->abi_minor >= 4 && in->accel_m_per_s2 != 0) eff[0] = -in->accel_m_per_s2;
         g->cargo->set_gravity(eff);
         if (!g->started) {
             g->coupling->start(m, in->time_s, &proxy);

@@ -306,7 +306,9 @@ void wheelset_destroy(void *self) {
 }
 
 // With spin_inertia_kg_m2 > 0 the element integrates the wheelset's spin about its axle (the host's bodies
-// carry no spin): state spin_rate = pitch rate relative to V/r_c, J d(spin_rate)/dt = (contact torque).axle.
+// carry no spin): state spin_rate = pitch rate relative to V/r_c, J d(spin_rate)/dt = (contact torque).axle
+// - J a / r_c (a: the frame's acceleration, ABI 1.4). With 0 the spin is held at V(t)/r_c: the rails then
+// give no torque for its changes (the prescribed motion supplies J a / r_c).
 // wheelset_on_quasi_static_track adds the rails' displacement rails_y, rails_z (m) and rails_roll (rad).
 int wheelset_states(void *self, size_t *n, const char *const **names, double *initial, size_t capacity) {
     Element *e = static_cast<Element *>(self);
@@ -517,7 +519,14 @@ int wheelset_evaluate(void *self, const rf_eval_in *in, rf_eval_out *out, rf_err
                 out->state_derivatives[rails_state + j] = w[j];
             qs_u = Eigen::Vector3d(u[0], u[1], u[2]);
         }
-        if (free_spin) out->state_derivatives[0] = t_axle / e->spin_inertia_kg_m2;
+        if (free_spin) {
+            // J (d(V/r_c)/dt + d(spin_rate)/dt) = t_axle: the nominal spin V/r_c follows the frame's speed
+            // profile, so the perturbation's rate loses a/r_c while the frame accelerates (docs/contact.md 2.15).
+            double rate = t_axle / e->spin_inertia_kg_m2;
+            const double a = e->host->abi_minor >= 4 ? in->accel_m_per_s2 : 0.0;
+            if (a != 0) rate -= a / e->contact->spin_radius_m();
+            out->state_derivatives[0] = rate;
+        }
         if (e->on_rails)
             for (int k = 0; k < 3; ++k) {
                 out->force_N[1][k] = -F[k];

@@ -11,4 +11,5 @@ $(BUILD)/tests/contact/test_plugin_mock: $(BUILD)/obj/tests/contact/test_plugin_
 	$(CC) $< -o $@ -ldl -lm
 TESTS += $(CONTACT_TEST_BINS) $(BUILD)/tests/contact/test_plugin_mock tests/contact/test_tool.sh \
   tests/contact/test_hunting.sh tests/contact/test_curving.sh tests/contact/test_limit_cycle.sh \
-  tests/contact/test_offset_wheelsets.sh tests/contact/test_flexible_track.sh tests/contact/test_quasi_static_track.sh
+  tests/contact/test_offset_wheelsets.sh tests/contact/test_flexible_track.sh tests/contact/test_quasi_static_track.sh \
+  tests/contact/test_ramp_spin.sh

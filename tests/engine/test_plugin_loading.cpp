@@ -40,7 +40,7 @@ int main(int argc, char **argv) {
     e = load_error(dir + "/bad_v2in10.so");
     check_true("minor-1 member in a descriptor declaring ABI 1.0: refused, says so",
                has(e, "states_v2/channels_v2") && has(e, "declares ABI 1.0"));
-    for (const char *ok : {"bad_minor0", "bad_minor2", "bad_future"}) {
+    for (const char *ok : {"bad_minor0", "bad_minor2", "bad_minor3", "bad_future"}) {
         e = load_error(dir + "/" + ok + ".so");
         check_true((std::string(ok) + ": loads (plugin.h: older and newer minors of major 1 load)").c_str(),
                    e.empty());

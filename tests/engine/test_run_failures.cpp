@@ -52,7 +52,7 @@ int main(int argc, char **argv) {
     // failing co-simulation operations past its struct_size) and one declaring a future minor all run to the
     // end as ordinary elements (the element's state rate is 1e-3 /s, so the run is the same for all); a
     // states_v2 failure stops the model's construction with the plugin's message.
-    for (const char *variant : {"bad_minor0", "bad_minor2", "bad_future"}) {
+    for (const char *variant : {"bad_minor0", "bad_minor2", "bad_minor3", "bad_future"}) {
         rf::PluginRegistry reg(rf::builtin_plugin_dir());
         rf::Case c = variant_case(reg, dir, variant);
         rf::Model m(c, reg);

@@ -1,4 +1,4 @@
-/* railflex plugin ABI, version 1.3 (major 1, minor 3).
+/* railflex plugin ABI, version 1.4 (major 1, minor 4).
  * The contract between the railflex host (the solver) and a plugin shared library that provides
  * force elements (contact, suspension, flexible-body loads, track). Plain C, stable across compilers.
  * Each operation below is documented with its parameters, its MUST rules, when the host calls it and
@@ -12,6 +12,7 @@
  *    and channels_v2 (the same operations able to fail with a message). Minor 2 (1.2): bodies provided by
  *    plugins (rf_body_kind, rf_body_state; rf_plugin_desc.body_kinds, n_body_kinds).
  *    Minor 3 (1.3): rf_element_kind.macro_step and commit (co-simulated elements).
+ *    Minor 4 (1.4): rf_eval_in.accel_m_per_s2 (the frame's speed profile: speed_m_per_s varies in time).
  *  - A plugin built against an older minor loads and runs: the host never reads a member the plugin's
  *    struct_size does not cover, nor one added after the plugin's abi_minor, and gives host services added
  *    later in the host table the plugin then does not know of.
@@ -58,7 +59,7 @@ extern "C" {
 #endif
 
 #define RF_ABI_MAJOR 1
-#define RF_ABI_MINOR 3
+#define RF_ABI_MINOR 4
 #define RF_PLUGIN_ENTRY_SYMBOL "railflex_plugin_entry_v1"
 
 #if defined(__GNUC__)
@@ -185,11 +186,16 @@ typedef struct rf_marker_state {
 typedef struct rf_eval_in {
     double time_s;
     double s_m;                     /* distance of the reference frame along the route */
-    double speed_m_per_s;           /* speed of the reference frame along the route */
+    double speed_m_per_s;           /* speed of the reference frame along the route at time_s: it varies
+                                     * with the case's [frame] profile, so it MUST be read here every time */
     const rf_marker_state *markers; /* in the order of the kind's MARKER params */
     size_t n_markers;
     const double *states; /* the element's internal states */
     int want_channels;    /* 1: fill channel_values */
+    /* [minor 4] d(speed_m_per_s)/dt, m/s^2: the frame's acceleration along the route (0 at constant speed).
+     * The host allocates rf_eval_in, so it always sets this; a plugin MUST read it only when
+     * rf_host_api.abi_minor >= 4 (an older host's struct ends before it: take 0 then). */
+    double accel_m_per_s2;
 } rf_eval_in;
 
 typedef struct rf_eval_out {

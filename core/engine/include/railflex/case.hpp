@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 #include <toml.hpp>
+#include "railflex/frame_profile.hpp"
 
 namespace rf {
 
@@ -64,7 +65,7 @@ struct Case {
     std::string id, description;
     unsigned long long seed = 1;
     double gravity_m_per_s2 = 9.81;
-    double speed_m_per_s = 0, s0_m = 0;
+    FrameProfile frame; // [frame]: its speed profile v(t), s(t)
     IntegratorSpec integrator;
     OutputSpec output;
     std::vector<BodySpec> bodies;

@@ -3,6 +3,7 @@
 // equations of motion of the paper's eq. (1) for the integrators, without constraints (ODE form) or with
 // them (the DAE form of eqs. (1)-(2), see solver_ida.cpp).
 #pragma once
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -93,7 +94,14 @@ class Model {
     const std::vector<std::unique_ptr<Element>> &elements() const { return elements_; }
     std::string state_name(size_t i) const;
     void initial_state(double *y) const;
-    double distance_at(double t) const { return case_.s0_m + case_.speed_m_per_s * t; }
+    // The frame along the route ([frame]'s profile): s(t), v(t), dv/dt.
+    double distance_at(double t) const { return case_.frame.distance_at(t); }
+    double speed_at(double t) const { return case_.frame.speed_at(t); }
+    double accel_at(double t) const { return case_.frame.accel_at(t); }
+    // The integrator runs from t_from up to the next corner of the ramp (solver.cpp stops and restarts there):
+    // from now on the frame's dv/dt is that of the phase after t_from, also at the interval's end (a corner
+    // belongs to the phase being integrated, so no step sees the jump). Without a call: accel_at(t).
+    void set_frame_interval(double t_from);
 
     // dy/dt = f(t, y). 0 ok, > 0 recoverable, < 0 fatal; last_error() says why.
     int rhs(double t, const double *y, double *ydot);
@@ -154,6 +162,9 @@ class Model {
     void plugin_body_states(const FrameState &fs, std::vector<Kin> &kin) const;
     int marker_state(const Marker &m, const std::vector<Kin> &kin, rf_marker_state &out) const;
     int frame_state(double t, FrameState &fs);
+    // What an element's operations get at time t: the frame's s, v, dv/dt and the element's inputs.
+    rf_eval_in eval_in(double t, const rf_marker_state *markers, size_t n_markers, const double *states,
+                       int want_channels) const;
     void build_element(const ElementSpec &es, PluginRegistry &plugins);
     void build_plugin_body(Body &b, PluginRegistry &plugins);
     void
@@ -173,6 +184,9 @@ class Model {
     std::vector<ChannelInfo> channels_;
     size_t n_q_ = 0, n_states_ = 0;
     int track_element_ = -1;
+    double frame_accel_phase_ = NAN; // set_frame_interval's dv/dt; NaN: accel_at(t)
+    double frame_accel(double t) const { return std::isnan(frame_accel_phase_) ? accel_at(t) : frame_accel_phase_; }
+    size_t frame_chan_offset_ = 0; // frame.s, frame.speed, frame.accel: the last three channels
     double macro_step_s_ = 0;
     std::string last_error_;
     // scratch
