@@ -472,6 +472,8 @@ Case load_case(const std::string &path, const std::vector<std::string> &override
         BodySpec b;
         b.name = t.string("name", true, "");
         if (!body_names.insert(b.name).second) t.fail("name", "a name no other body (or 'ground') has");
+        if (b.name == "frame")
+            t.fail("name", "a name other than 'frame' (its channels frame.* are the frame's own)");
         b.type = t.string("type", false, "");
         if (!b.type.empty() && b.type.find('.') == std::string::npos)
             t.fail("type", "\"plugin.kind\" naming a body provided by a plugin (or no type: a rigid body)");
@@ -541,6 +543,8 @@ Case load_case(const std::string &path, const std::vector<std::string> &override
         if (!element_names.insert(name).second)
             throw Error(where(elements[i]) + "element '" + name + "': another element has the same name");
         TableReader t(elements[i], "element '" + name + "'");
+        if (name == "frame")
+            t.fail("name", "a name other than 'frame' (its channels frame.* are the frame's own)");
         e.type = t.string("type", true, "");
         if (e.type.find('.') == std::string::npos || e.type.front() == '.' || e.type.back() == '.')
             t.fail("type", "\"plugin.kind\", e.g. \"suspension.spring_damper\"");

@@ -172,7 +172,8 @@ int Model::frame_state(double t, FrameState &fs) {
 
 void Model::set_frame_interval(double t_from) {
     const FrameProfile &f = case_.frame;
-    frame_accel_phase_ = f.ramps() && t_from >= f.ramp_start_s && t_from < f.ramp_end_s ? f.accel_m_per_s2 : 0.0;
+    frame_accel_phase_ =
+        f.ramps() && t_from >= f.ramp_start_s && t_from < f.ramp_end_s ? f.accel_m_per_s2 : 0.0;
     frame_memo_valid_ = false; // the frame's state at a corner time differs between the phases
     base_valid_ = false;
 }

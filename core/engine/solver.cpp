@@ -181,7 +181,8 @@ RunResult run_model(Model &m, const std::vector<rf_sink *> &sinks, const RunOpti
         const bool at_macro = macro_s > 0 && t >= macro_k * macro_s * (1 - 1e-12);
         const bool at_corner = corner_k < corners.size() && t >= corners[corner_k] * (1 - 1e-12);
         if (!failed && (at_macro || at_corner) && t < t_end) {
-            // an accepted macro boundary: commit, then restart from the committed state; a ramp corner: restart
+            // an accepted macro boundary: commit, then restart from the committed state; a ramp corner:
+            // restart
             if (at_macro && m.commit(t, integ->current_state()) != 0) {
                 err = m.last_error();
                 failed = true;

@@ -77,10 +77,11 @@ void write_summary(const std::string &path, const Model &m, const RunResult &r, 
         fp.ramps() ? fp.distance_at(r.t_reached_s) - fp.s0_m : fp.v0_m_per_s * r.t_reached_s;
     fprintf(o, "  \"speed_m_per_s\": %.17g,\n  \"distance_m\": %.17g,\n", fp.v0_m_per_s, covered_m);
     if (fp.ramps())
-        fprintf(o,
-                "  \"frame_ramp\": {\"accel_m_per_s2\": %.17g, \"ramp_start_s\": %.17g, \"ramp_end_s\": %.17g, "
-                "\"end_speed_m_per_s\": %.17g, \"speed_reached_m_per_s\": %.17g},\n",
-                fp.accel_m_per_s2, fp.ramp_start_s, fp.ramp_end_s, fp.v1_m_per_s, fp.speed_at(r.t_reached_s));
+        fprintf(
+            o,
+            "  \"frame_ramp\": {\"accel_m_per_s2\": %.17g, \"ramp_start_s\": %.17g, \"ramp_end_s\": %.17g, "
+            "\"end_speed_m_per_s\": %.17g, \"speed_reached_m_per_s\": %.17g},\n",
+            fp.accel_m_per_s2, fp.ramp_start_s, fp.ramp_end_s, fp.v1_m_per_s, fp.speed_at(r.t_reached_s));
     fprintf(o, "  \"output\": {\"rate_hz\": %g, \"samples\": %zu, \"channels\": [", c.output.rate_hz,
             r.output_samples);
     for (size_t i = 0; i < r.channels.size(); ++i)

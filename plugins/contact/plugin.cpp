@@ -521,7 +521,8 @@ int wheelset_evaluate(void *self, const rf_eval_in *in, rf_eval_out *out, rf_err
         }
         if (free_spin) {
             // J (d(V/r_c)/dt + d(spin_rate)/dt) = t_axle: the nominal spin V/r_c follows the frame's speed
-            // profile, so the perturbation's rate loses a/r_c while the frame accelerates (docs/contact.md 2.15).
+            // profile, so the perturbation's rate loses a/r_c while the frame accelerates
+            // (docs/contact.md 2.15).
             double rate = t_axle / e->spin_inertia_kg_m2;
             const double a = e->host->abi_minor >= 4 ? in->accel_m_per_s2 : 0.0;
             if (a != 0) rate -= a / e->contact->spin_radius_m();

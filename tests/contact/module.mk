@@ -13,3 +13,4 @@ TESTS += $(CONTACT_TEST_BINS) $(BUILD)/tests/contact/test_plugin_mock tests/cont
   tests/contact/test_hunting.sh tests/contact/test_curving.sh tests/contact/test_limit_cycle.sh \
   tests/contact/test_offset_wheelsets.sh tests/contact/test_flexible_track.sh tests/contact/test_quasi_static_track.sh \
   tests/contact/test_ramp_spin.sh
+CHECK_ALL_TESTS += tests/contact/check_c80b_ramp.sh

@@ -8,10 +8,9 @@
  * BAD_minor2 is built as a plugin of ABI 1.2, the minor before co-simulation: abi_minor 2 and an element kind
  * of the 1.2 size, followed in memory by co-simulation operations that fail when called, so that a host
  * reading past the struct_size it was given would stop the run; it must load and run as an ordinary element.
- * BAD_minor3 is built as a plugin of ABI 1.3, the minor before rf_eval_in.accel_m_per_s2 (it declares abi_minor 3;
- * its structs are those of 1.4): it must load and run.
- * BAD_statesfail reports a failure of states_v2 with a message; BAD_v2in10 sets a minor-1 member while
- * declaring minor 0, which the host refuses.
+ * BAD_minor3 is built as a plugin of ABI 1.3, the minor before rf_eval_in.accel_m_per_s2 (it declares
+ * abi_minor 3; its structs are those of 1.4): it must load and run. BAD_statesfail reports a failure of
+ * states_v2 with a message; BAD_v2in10 sets a minor-1 member while declaring minor 0, which the host refuses.
  */
 #include <stddef.h>
 #include <stdio.h>

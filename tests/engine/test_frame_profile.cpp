@@ -5,10 +5,11 @@
 //     s0 + v t, speed v, accel 0 (the expression the engine used before profiles, so bit-identical).
 //  2. distance_m under a ramp: the case's end time is where s - s0 = d, found here by bisection on the
 //     closed form: 1e-9 s.
-//  3. A mass on a longitudinal spring in the slowing frame: the fictitious force -m a deflects it by m |a| / k
-//     forward while the frame slows (statics in the accelerating frame, Shabana 2005 eq. 2.180), and back to 0
-//     after; 1e-4 relative (the settling of a damped oscillator, zeta 0.5, 20 time constants).
-//  4. Bad input: each refused with file, line, key, expected and found.
+//  3. A mass on a longitudinal spring in the slowing frame: the fictitious force -m a deflects it by m |a| /
+//  k
+//     forward while the frame slows (statics in the accelerating frame, Shabana 2005 eq. 2.180), and back to
+//     0 after; 1e-4 relative (the settling of a damped oscillator, zeta 0.5, 20 time constants).
+//  4. Bad input: each refused with file, line, key, expected and found; a body named "frame" too.
 #include <cmath>
 #include <string>
 #include "engine_run.hpp"
@@ -64,7 +65,8 @@ int main() {
     double es = 0, ev = 0, ea = 0;
     for (size_t i = 0; i < r.t.size(); ++i) {
         const double t = r.t[i];
-        const double s_ref = s0 + v0 * t + 0.5 * a * (ramp(t - t1) * ramp(t - t1) - ramp(t - t2) * ramp(t - t2));
+        const double s_ref =
+            s0 + v0 * t + 0.5 * a * (ramp(t - t1) * ramp(t - t1) - ramp(t - t2) * ramp(t - t2));
         const double v_ref = v0 + a * (ramp(t - t1) - ramp(t - t2));
         const double a_ref = t > t1 && t <= t2 ? a : 0; // a corner sample: the phase that ends there
         es = std::fmax(es, std::fabs(r["frame.s"][i] - s_ref) / s_ref);
@@ -94,8 +96,9 @@ int main() {
     check_true("constant speed: frame.s = s0 + v t, speed v, accel 0, the mass at rest exactly", exact);
 
     // 2. distance_m = 60 m: 20 m in the hold, then 40 m of the ramp: t solved by bisection here.
-    const std::string dcase = ramp_case("speed_m_per_s = 20\naccel_m_per_s2 = -2\nramp_start_s = 1\nend_speed_m_per_s = 10",
-                                        "distance_m = 60");
+    const std::string dcase =
+        ramp_case("speed_m_per_s = 20\naccel_m_per_s2 = -2\nramp_start_s = 1\nend_speed_m_per_s = 10",
+                  "distance_m = 60");
     const rf::Case dc = rf::load_case(write_case("distance_case", dcase), {});
     Recorded d = run_case_text("distance", dcase);
     double lo = 0, hi = 8;
@@ -104,7 +107,8 @@ int main() {
         const double s = v0 * t + 0.5 * a * (ramp(t - t1) * ramp(t - t1) - ramp(t - t2) * ramp(t - t2));
         (s < 60 ? lo : hi) = t;
     }
-    check_close("distance_m = 60 m: the case's end time vs bisection (s)", dc.integrator.t_end_s, lo, 0, 1e-9);
+    check_close("distance_m = 60 m: the case's end time vs bisection (s)", dc.integrator.t_end_s, lo, 0,
+                1e-9);
     check_true("its last output sample lies within one output period (5 ms) before that time",
                d.result.completed && d.t.back() <= lo && lo - d.t.back() < 0.005 + 1e-12);
 
@@ -112,29 +116,36 @@ int main() {
     std::string e;
     e = error_of("end_without_accel", ramp_case("speed_kmh = 100\nend_speed_kmh = 90", "t_end_s = 1"));
     check_true("end speed without a ramp: file, line, key, expected, found",
-               has(e, "CASE:5:") && has(e, "'end_speed_kmh'") && has(e, "accel_m_per_s2 or accel_kmh_per_s") &&
-                   has(e, "found an integer 90"));
+               has(e, "CASE:5:") && has(e, "'end_speed_kmh'") &&
+                   has(e, "accel_m_per_s2 or accel_kmh_per_s") && has(e, "found an integer 90"));
     e = error_of("start_without_accel", ramp_case("speed_kmh = 100\nramp_start_s = 5", "t_end_s = 1"));
     check_true("ramp start without a ramp: key, expected, found",
-               has(e, "CASE:5:") && has(e, "'ramp_start_s'") && has(e, "no ramp start") && has(e, "found an integer 5"));
+               has(e, "CASE:5:") && has(e, "'ramp_start_s'") && has(e, "no ramp start") &&
+                   has(e, "found an integer 5"));
     e = error_of("accel_without_end", ramp_case("speed_kmh = 100\naccel_kmh_per_s = -1", "t_end_s = 1"));
     check_true("a ramp without an end speed: the missing key and what it is",
                has(e, "end_speed_kmh") && has(e, "the speed the ramp of accel_kmh_per_s ends at"));
     e = error_of("wrong_side",
                  ramp_case("speed_kmh = 100\naccel_kmh_per_s = -1\nend_speed_kmh = 120", "t_end_s = 1"));
     check_true("end speed above the start for a slowing ramp: line 6, expected below 100 km/h, found 120",
-               has(e, "CASE:6:") && has(e, "'end_speed_kmh'") && has(e, "a speed below the start speed 100 km/h") &&
-                   has(e, "found an integer 120"));
+               has(e, "CASE:6:") && has(e, "'end_speed_kmh'") &&
+                   has(e, "a speed below the start speed 100 km/h") && has(e, "found an integer 120"));
     e = error_of("both_spellings",
                  ramp_case("speed_kmh = 100\naccel_kmh_per_s = -1\naccel_m_per_s2 = -0.2\nend_speed_kmh = 90",
                            "t_end_s = 1"));
     check_true("both spellings of the acceleration", has(e, "either accel_m_per_s2 or accel_kmh_per_s"));
-    e = error_of("accel_range", ramp_case("speed_kmh = 100\naccel_m_per_s2 = -80\nend_speed_kmh = 90", "t_end_s = 1"));
+    e = error_of("accel_range",
+                 ramp_case("speed_kmh = 100\naccel_m_per_s2 = -80\nend_speed_kmh = 90", "t_end_s = 1"));
     check_true("acceleration out of range: expected [-50, 50] m/s^2, found -80",
                has(e, "'accel_m_per_s2'") && has(e, "[-50, 50] m/s^2") && has(e, "found an integer -80"));
-    e = error_of("never_there",
-                 ramp_case("speed_m_per_s = 20\naccel_m_per_s2 = -2\nend_speed_m_per_s = 0", "distance_m = 150"));
+    e = error_of("never_there", ramp_case("speed_m_per_s = 20\naccel_m_per_s2 = -2\nend_speed_m_per_s = 0",
+                                          "distance_m = 150"));
     check_true("distance_m beyond where the frame stops (100 m): key, expected, found",
                has(e, "'distance_m'") && has(e, "it stops after 100 m") && has(e, "found an integer 150"));
+    e = error_of("body_named_frame",
+                 ramp_case("speed_kmh = 100", "t_end_s = 1") +
+                     "[[body]]\nname = \"frame\"\nmass_kg = 1\ninertia_kg_m2 = [1, 1, 1]\n");
+    check_true("a body named 'frame' (the frame's own channels): refused, key name",
+               has(e, "'name'") && has(e, "a name other than 'frame'") && has(e, "found a string \"frame\""));
     return check_finish();
 }

@@ -7,7 +7,7 @@ $(BUILD)/libexec/railflex/job_plot_loads.py: tools/job/job_plot_loads.py
 	@mkdir -p $(dir $@)
 	install -m 755 $< $@
 PROGRAMS += $(BUILD)/libexec/railflex/railflex-job
-TESTS += tests/job/test_job.sh tests/job/test_job_fe.sh tests/job/test_job_empty.sh
+TESTS += tests/job/test_job.sh tests/job/test_job_fe.sh tests/job/test_job_empty.sh tests/job/test_job_distance.sh
 CHECK_ALL_TESTS += tests/job/check_c80b_route.sh
 $(BUILD)/libexec/railflex/railflex-job: $(BUILD)/libexec/railflex/job_distance.py $(BUILD)/libexec/railflex/job_case.py
 $(BUILD)/libexec/railflex/job_distance.py $(BUILD)/libexec/railflex/job_case.py: $(BUILD)/libexec/railflex/%: tools/job/%

@@ -8,12 +8,12 @@
 namespace rf {
 
 struct FrameProfile {
-    double s0_m = 0;            // distance at t = 0
-    double v0_m_per_s = 0;      // speed at t = 0, held until ramp_start_s
-    double accel_m_per_s2 = 0;  // during the ramp; 0: no ramp (constant speed v0)
-    double ramp_start_s = 0;    // the ramp starts here
-    double ramp_end_s = 0;      // and ends here, at v1 (infinite when a > 0 and no end speed was given)
-    double v1_m_per_s = 0;      // speed after the ramp (v0 without a ramp)
+    double s0_m = 0;           // distance at t = 0
+    double v0_m_per_s = 0;     // speed at t = 0, held until ramp_start_s
+    double accel_m_per_s2 = 0; // during the ramp; 0: no ramp (constant speed v0)
+    double ramp_start_s = 0;   // the ramp starts here
+    double ramp_end_s = 0;     // and ends here, at v1
+    double v1_m_per_s = 0;     // speed after the ramp (v0 without a ramp)
 
     bool ramps() const { return accel_m_per_s2 != 0; }
 
@@ -44,7 +44,7 @@ struct FrameProfile {
         if (d <= d_hold) return d / v0_m_per_s;
         const double dr = d - d_hold;
         const double T = ramp_end_s - ramp_start_s;
-        const double d_ramp = std::isinf(T) ? INFINITY : v0_m_per_s * T + 0.5 * accel_m_per_s2 * T * T;
+        const double d_ramp = v0_m_per_s * T + 0.5 * accel_m_per_s2 * T * T;
         if (dr <= d_ramp) {
             const double disc = v0_m_per_s * v0_m_per_s + 2 * accel_m_per_s2 * dr;
             if (disc < 0) return NAN;

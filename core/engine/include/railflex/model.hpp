@@ -98,9 +98,9 @@ class Model {
     double distance_at(double t) const { return case_.frame.distance_at(t); }
     double speed_at(double t) const { return case_.frame.speed_at(t); }
     double accel_at(double t) const { return case_.frame.accel_at(t); }
-    // The integrator runs from t_from up to the next corner of the ramp (solver.cpp stops and restarts there):
-    // from now on the frame's dv/dt is that of the phase after t_from, also at the interval's end (a corner
-    // belongs to the phase being integrated, so no step sees the jump). Without a call: accel_at(t).
+    // The integrator runs from t_from up to the next corner of the ramp (solver.cpp stops and restarts
+    // there): from now on the frame's dv/dt is that of the phase after t_from, also at the interval's end (a
+    // corner belongs to the phase being integrated, so no step sees the jump). Without a call: accel_at(t).
     void set_frame_interval(double t_from);
 
     // dy/dt = f(t, y). 0 ok, > 0 recoverable, < 0 fatal; last_error() says why.
@@ -185,7 +185,9 @@ class Model {
     size_t n_q_ = 0, n_states_ = 0;
     int track_element_ = -1;
     double frame_accel_phase_ = NAN; // set_frame_interval's dv/dt; NaN: accel_at(t)
-    double frame_accel(double t) const { return std::isnan(frame_accel_phase_) ? accel_at(t) : frame_accel_phase_; }
+    double frame_accel(double t) const {
+        return std::isnan(frame_accel_phase_) ? accel_at(t) : frame_accel_phase_;
+    }
     size_t frame_chan_offset_ = 0; // frame.s, frame.speed, frame.accel: the last three channels
     double macro_step_s_ = 0;
     std::string last_error_;
