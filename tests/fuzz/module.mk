@@ -27,8 +27,8 @@ FUZZ_SRC_loadmap := tests/fuzz/fuzz_loadmap.cpp core/fatigue/loadmap.cpp core/fa
 FUZZ_SRC_route := tests/fuzz/fuzz_route.cpp $(filter-out %/generator.c %/welch.c %/phasor.c %/aar_psd.c %/irregularity_csv.c %/prng.c,$(TRACK_LIB_SRCS)) \
   core/common/toml_depth.c core/common/toml_keys.cpp core/common/suggest.c
 FUZZ_TOML_SRC := core/common/toml_depth.c core/common/toml_keys.cpp core/common/suggest.c
-FUZZ_SRC_case := tests/fuzz/fuzz_case.cpp core/engine/case.cpp core/engine/util.cpp core/common/atomic_file.c \
-  core/common/json_out.c $(FUZZ_TOML_SRC)
+FUZZ_SRC_case := tests/fuzz/fuzz_case.cpp core/engine/case.cpp core/engine/case_frame.cpp core/engine/util.cpp \
+  core/common/atomic_file.c core/common/json_out.c $(FUZZ_TOML_SRC)
 FUZZ_PROFILE_SRC := plugins/contact/lib/profile_read.cpp plugins/contact/lib/profile_grid.cpp \
   plugins/contact/lib/contact_error.cpp core/common/suggest.c
 FUZZ_SRC_profile_simpack := tests/fuzz/fuzz_profile_simpack.cpp $(FUZZ_PROFILE_SRC)
@@ -49,7 +49,8 @@ FUZZ_REPLAY_LIBS_signal_text := $(FUZZ_REPLAY_LIBS_stress_csv)
 FUZZ_REPLAY_LIBS_lcm_log := $(RFLCM_LIB) $(COMMON_LIB) -llcm -lm
 FUZZ_REPLAY_LIBS_lcm_messages := $(FUZZ_REPLAY_LIBS_lcm_log)
 FUZZ_REPLAY_LIBS_route := $(TRACK_LIB) $(TRACK_LIBS)
-FUZZ_REPLAY_LIBS_case := $(BUILD)/obj/core/engine/case.cpp.o $(BUILD)/obj/core/engine/util.cpp.o $(COMMON_LIB) -lglib-2.0
+FUZZ_REPLAY_LIBS_case := $(BUILD)/obj/core/engine/case.cpp.o $(BUILD)/obj/core/engine/case_frame.cpp.o \
+  $(BUILD)/obj/core/engine/util.cpp.o $(COMMON_LIB) -lglib-2.0
 FUZZ_REPLAY_LIBS_profile_simpack := $(CONTACT_LIB) $(COMMON_LIB) -lm
 FUZZ_REPLAY_LIBS_profile_table := $(FUZZ_REPLAY_LIBS_profile_simpack)
 FUZZ_REPLAY_LIBS_nastran := $(MESH_LIB) $(COMMON_LIB) -lm
