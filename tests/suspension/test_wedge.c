@@ -96,7 +96,8 @@ static void constant_wedge(mock_element *e, const char *law, double N0, double m
  * equilibrium solved as a 2 x 2 linear system in N_c, N_s: friction on the wedge from the column s mu_c N_c
  * (z), from the slope face s mu_s N_s along (sin, -cos); loading s = +1, unloading s = -1. */
 static double wedge_nc_equilibrium(double th, double mc, double ms, double Fs, double sg) {
-    const double a11 = 1, a12 = -cos(th) + sg * ms * sin(th), a21 = sg * mc, a22 = -sin(th) - sg * ms * cos(th);
+    const double a11 = 1, a12 = -cos(th) + sg * ms * sin(th), a21 = sg * mc,
+                 a22 = -sin(th) - sg * ms * cos(th);
     const double b1 = 0, b2 = -Fs;
     return (b1 * a22 - a12 * b2) / (a11 * a22 - a12 * a21);
 }
