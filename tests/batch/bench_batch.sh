@@ -17,7 +17,14 @@
 # time does. This machine is a shared 2-core VM: the load average is printed before and after each phase.
 source "$(dirname "$0")/lib.sh"
 source "$(dirname "$0")/slurm_lib.sh"
-trap 'slurm_stop; cleanup_batch' EXIT
+keep() { # RF_BENCH_KEEP=DIR: the Slurm logs, the phases and every result.json / jobs.json kept for a timeline
+  [ -n "${RF_BENCH_KEEP:-}" ] || return 0
+  mkdir -p "$RF_BENCH_KEEP"
+  (cd "$TMP" && find . \( -name result.json -o -name jobs.json -o -name phases -o -name '*.log' -o -name 'task-*.out' \
+    -o -name 'aggregate-*.out' -o -name slurm.conf -o -name jobcomp.txt -o -name 'time.*' \) -print0 |
+    tar -cf - --null -T -) | tar -xf - -C "$RF_BENCH_KEEP"
+}
+trap 'keep; slurm_stop; cleanup_batch' EXIT
 parts=("$@"); [ ${#parts[@]} -gt 0 ] || parts=(pool slurm)
 CASE=$BENCH_CASE
 SETS=(--set 'output.channels=["mass.*"]')
@@ -37,21 +44,61 @@ timed() {
   echo "$name $t0 $t1 $(awk '{print $1 + $2}' "$TMP/time.$name") $l0 $(loadavg)" >>"$TMP/phases"
 }
 
-# the baseline: each case's programs called directly, one after the other (exported for timed's bash -c)
+# the baseline: each case's programs called directly, one after the other (exported for timed's bash -c).
+# Each case appends "DIR MASS start_s end_s cpu_s" to $TMP/cases (its wall from bash's clock, its CPU the two
+# programs' user + system from /usr/bin/time): the case length, and the baseline beside the engines' per-case wall_s.
 serial() { # serial DIR T_S MASS...
   local dir=$1 t=$2; shift 2
   for m in "$@"; do
-    "$RAILFLEX" run "$CASE" --out "$dir/$m" --quiet "${SETS[@]}" --set "integrator.t_end_s=$t" \
-      --set "body.mass.mass_kg=$m" >/dev/null 2>&1 || return 1
-    "$RAILFLEX" ride --log "$dir/$m/run.lcmlog" --out "$dir/$m" --quiet --sensor mass=mass >/dev/null 2>&1 || return 1
+    local c0=$EPOCHREALTIME
+    /usr/bin/time -f "%U %S" -o "$dir.$m.run" "$RAILFLEX" run "$CASE" --out "$dir/$m" --quiet "${SETS[@]}" \
+      --set "integrator.t_end_s=$t" --set "body.mass.mass_kg=$m" >/dev/null 2>&1 || return 1
+    /usr/bin/time -f "%U %S" -o "$dir.$m.ride" "$RAILFLEX" ride --log "$dir/$m/run.lcmlog" --out "$dir/$m" --quiet \
+      --sensor mass=mass >/dev/null 2>&1 || return 1
+    echo "$dir $m $c0 $EPOCHREALTIME $(cat "$dir.$m.run" "$dir.$m.ride" | awk '{s += $1 + $2} END {print s}')" >>"$TMP/cases"
   done
 }
-export -f serial; export RAILFLEX CASE
+export -f serial; export RAILFLEX CASE TMP
 # (arrays do not export: serial re-creates SETS in the child)
 serial_cmd() { echo "SETS=(--set 'output.channels=[\"mass.*\"]'); serial $*"; }
 
+slim() { # slim DIR: the bulky outputs of a finished phase removed (a 60 s case writes about 2 GB), result.json kept
+  find "$1" \( -name run.lcmlog -o -name channels.csv \) -delete
+}
+
+# calibrate CASE_S -> t_end_s (stdout) whose case (railflex run + railflex ride) takes CASE_S seconds of CPU.
+# The CPU time is not proportional to t_end_s (a start of about 0.1 s, and it grows faster than t_end_s: 1.31
+# ms a simulated second at 2000 s, 1.50 at 8000 s here), so a short run scaled up misses (a 0.13 s run made
+# "60 s" cases of 47-68 s). Three runs: 100 s simulated; about CASE_S / 10 of CPU; then the full length that
+# the line c = a + b t through the first two predicts, and t_end_s corrected from that run's own CPU
+# (T = t3 (CASE_S - a) / (c3 - a)). Every step is printed (stderr); the report prints the case length the
+# baseline measured. RF_BENCH_SLURM_T_END_S skips the calibration (a second run with the first one's value).
+calibrate() {
+  local target=$1 t=100 c k
+  if [ -n "${RF_BENCH_SLURM_T_END_S:-}" ]; then
+    echo "calibration skipped: t_end_s = $RF_BENCH_SLURM_T_END_S (RF_BENCH_SLURM_T_END_S)" >&2
+    echo "$RF_BENCH_SLURM_T_END_S"; return 0
+  fi
+  for k in 1 2 3; do
+    rm -rf "$TMP/cal"; timed "slurm_cal$k" bash -c "$(serial_cmd "$TMP/cal" "$t" 1000)"
+    c=$(awk -v k="slurm_cal$k" '$1 == k {print $4}' "$TMP/phases")
+    echo "calibration $k: t_end_s = $t: $c s CPU" >&2
+    eval "t$k=$t c$k=$c"
+    case $k in
+    1) t=$(awk -v t="$t" -v c="$c" -v g="$target" 'BEGIN {printf "%d", t * g / 10 / (c > 0.01 ? c : 0.01)}') ;;
+    2) a=$(awk -v t1="$t1" -v c1="$c1" -v t2="$t2" -v c2="$c2" 'BEGIN {
+         b = (c2 - c1) / (t2 - t1); a = c1 - b * t1; if (a < 0) a = 0; if (a > c1) a = c1; print a}')
+       t=$(awk -v a="$a" -v t2="$t2" -v c2="$c2" -v g="$target" 'BEGIN {printf "%d", t2 * (g - a) / (c2 - a)}') ;;
+    esac
+  done
+  rm -rf "$TMP/cal"
+  awk -v a="$a" -v t3="$t3" -v c3="$c3" -v g="$target" 'BEGIN {
+    t = t3 * (g - a) / (c3 - a); printf "%d\n", t
+    printf "calibration: start %.3f s CPU; t_end_s = %d for %g s cases\n", a, t, g > "/dev/stderr" }'
+}
+
 report() { # report PART: the phases' table and the figures (Python: the arithmetic in one place)
-  python3 - "$TMP" "$1" "${J:-2}" "${N:-4}" "${NC:-48}" <<'PY'
+  CASE_S=${CASE_S:-60} python3 - "$TMP" "$1" "${J:-2}" "${N:-4}" "${NC:-48}" <<'PY'
 import glob, json, os, sys
 tmp, part, j, n, nc = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4]), int(sys.argv[5])
 ph = {}
@@ -93,18 +140,37 @@ else:
     seq = ph["slurm_serial_a"]["wall"] + ph["slurm_serial_b"]["wall"]
     case = seq / n
     ideal = seq / 2
-    sl, po = ph["slurm_array"]["wall"], ph["slurm_pool"]["wall"]
-    print("baseline, %d cases one after the other: %.1f s (%.1f s a case, %.1f s CPU a case); ideal on 2 CPUs %.1f s"
-          % (n, seq, case, (ph["slurm_serial_a"]["cpu"] + ph["slurm_serial_b"]["cpu"]) / n, ideal))
-    print("local pool -j 2: %.1f s (%+.1f %% over ideal)" % (po, 100 * (po / ideal - 1)))
-    print("Slurm array + afterok aggregation job, submit to the end: %.1f s (%+.1f %% over ideal); overhead per task "
-          "%.2f s = %.1f %% of a case (goal <= 5 %% for 60 s cases); against the pool %+.2f s a task"
-          % (sl, 100 * (sl / ideal - 1), (sl - ideal) / n, 100 * (sl - ideal) / n / case, (sl - po) / n))
+    target = float(os.environ.get("CASE_S", "60"))
+    base = [l.split() for l in open(tmp + "/cases") if l.split()[0] == tmp + "/sseq"]   # DIR MASS t0 t1 cpu
+    walls, cpus = [float(b[3]) - float(b[2]) for b in base], [float(b[4]) for b in base]
+    cpu_case = sum(cpus) / len(cpus)
+    print("baseline, %d cases one after the other: %.1f s (%.2f s a case); case length measured: %.2f s CPU a case "
+          "(%.2f-%.2f; target %g s: %+.1f %%, %s), wall %.2f-%.2f s"
+          % (n, seq, case, cpu_case, min(cpus), max(cpus), target, 100 * (cpu_case / target - 1),
+             "within +-5 %" if abs(cpu_case / target - 1) <= 0.05 else "OUTSIDE +-5 %", min(walls), max(walls)))
+    def commands(out):  # the engine's own per-case wall (result.json's wall_s: its commands, from its start)
+        return sum(json.load(open(p))["wall_s"] for p in glob.glob(tmp + "/%s/cases/*/result.json" % out))
+    sl = ph["slurm_array"]["wall"]
+    print("2 tasks at a time, against the ideal on 2 CPUs (half the baseline, %.1f s):" % ideal)
+    print("  Slurm array + afterok aggregation job, submit to the end: %.1f s (%+.1f %% over ideal); overhead per task "
+          "%.2f s = %.1f %% of a case (goal <= 5 %% for 60 s cases)"
+          % (sl, 100 * (sl / ideal - 1), (sl - ideal) / n, 100 * (sl - ideal) / n / case))
+    print("  of which the cases themselves, two at once: %.1f s of case wall against the baseline's %.1f (%+.1f %%)"
+          % (commands("sarray"), sum(walls), 100 * (commands("sarray") / sum(walls) - 1)))
+    if "slurm_pool" in ph:
+        po = ph["slurm_pool"]["wall"]
+        print("  local pool -j 2: %.1f s (%+.1f %% over ideal), %.1f s CPU (baseline %.1f); Slurm against the pool "
+              "%+.2f s a task" % (po, 100 * (po / ideal - 1), ph["slurm_pool"]["cpu"], sum(cpus), (sl - po) / n))
     if "slurm_array1" in ph:   # one task at a time: Slurm's own cost, without the machine's two-at-once slowdown
         s1 = ph["slurm_array1"]["wall"]
-        print("Slurm array --limit 1 (one task at a time) + aggregation: %.1f s against the baseline's %.1f s; "
-              "overhead per task %.2f s = %.1f %% of a case (goal <= 5 %% for 60 s cases)"
-              % (s1, seq, (s1 - seq) / n, 100 * (s1 - seq) / n / case))
+        c1 = commands("sarray1")
+        print("one task at a time (--limit 1), against the cases one after the other (%.1f s):" % seq)
+        print("  Slurm array --limit 1 + aggregation: %.1f s; overhead per task %.2f s = %.1f %% of a case "
+              "(goal <= 5 %% for 60 s cases)" % (s1, (s1 - seq) / n, 100 * (s1 - seq) / n / case))
+        print("  split: the cases' own wall under Slurm %.1f s against the baseline's %.1f s (%+.2f s a case, %+.1f %%); "
+              "everything else (Slurm, the engine, the aggregation job) %.2f s a task = %.1f %% of a case"
+              % (c1, sum(walls), (c1 - sum(walls)) / n, 100 * (c1 / sum(walls) - 1), (s1 - c1) / n,
+                 100 * (s1 - c1) / n / case))
 PY
 }
 
@@ -123,20 +189,32 @@ for part in "${parts[@]}"; do
     report pool ;;
   slurm)
     N=${RF_BENCH_TASKS:-4}; CASE_S=${RF_BENCH_CASE_S:-60}
-    timed slurm_calibrate bash -c "$(serial_cmd "$TMP/cal" 100 1000)"
-    T=$(awk -v c="$CASE_S" '{printf "%d", 100 * c / $1}' <<<"$(awk '$1 == "slurm_calibrate" {print $4}' "$TMP/phases")")
-    echo "calibration: 100 s simulated in $(awk '$1 == "slurm_calibrate" {print $4}' "$TMP/phases") s CPU; t_end_s = $T for ${CASE_S} s cases"
+    T=$(calibrate "$CASE_S") || exit 1
     masses=($(seq 900 10 $((900 + 10 * (N - 1)))))
     half=$((N / 2))
     sweep_file bench_slurm "$T" "${masses[@]}"; sweep_file bench_pool "$T" "${masses[@]}"
+    # millisecond timestamps in the daemons' logs, for the timeline (RF_BENCH_KEEP); the bench's config only
+    # (slurmctld's info level logs the allocations and completions, slurmd's verbose level the task's start and exit)
+    SLURM_EXTRA_CONF=$(printf 'LogTimeFormat=iso8601_ms\nSlurmctldDebug=%s\nSlurmdDebug=%s' \
+      "${RF_BENCH_SLURM_DEBUG:-info}" "${RF_BENCH_SLURM_DEBUG:-verbose}")
     slurm_start || exit 1
-    timed slurm_serial_a bash -c "$(serial_cmd "$TMP/sseq" "$T" "${masses[@]:0:half}")"
-    timed slurm_array "$RAILFLEX" batch "$TMP/bench_slurm.toml" --engine slurm --out "$TMP/slurm" --wait
-    [ "${RF_BENCH_SLURM_LIMIT1:-1}" = 1 ] && sweep_file bench_slurm1 "$T" "${masses[@]}" &&
-      timed slurm_array1 "$RAILFLEX" batch "$TMP/bench_slurm1.toml" --engine slurm --limit 1 --out "$TMP/slurm1" --wait
-    timed slurm_serial_b bash -c "$(serial_cmd "$TMP/sseq" "$T" "${masses[@]:half}")"
-    timed slurm_pool "$RAILFLEX" batch "$TMP/bench_pool.toml" --out "$TMP/spool" -j 2
-    report slurm ;;
+    timed slurm_serial_a bash -c "$(serial_cmd "$TMP/sseq" "$T" "${masses[@]:0:half}")"; slim "$TMP/sseq"
+    timed slurm_array "$RAILFLEX" batch "$TMP/bench_slurm.toml" --engine slurm --out "$TMP/sarray" --wait
+    slim "$TMP/sarray"
+    if [ "${RF_BENCH_SLURM_LIMIT1:-1}" = 1 ]; then
+      sweep_file bench_slurm1 "$T" "${masses[@]}"
+      timed slurm_array1 "$RAILFLEX" batch "$TMP/bench_slurm1.toml" --engine slurm --limit 1 --out "$TMP/sarray1" --wait
+      slim "$TMP/sarray1"
+    fi
+    timed slurm_serial_b bash -c "$(serial_cmd "$TMP/sseq" "$T" "${masses[@]:half}")"; slim "$TMP/sseq"
+    [ "${RF_BENCH_SLURM_POOL:-1}" = 1 ] && timed slurm_pool "$RAILFLEX" batch "$TMP/bench_pool.toml" --out "$TMP/spool" -j 2
+    report slurm
+    echo "timeline, 2 tasks at a time (tests/batch/slurm_timeline.py; seconds):"
+    python3 "$(dirname "$0")/slurm_timeline.py" "$TMP" slurm_array sarray
+    if [ "${RF_BENCH_SLURM_LIMIT1:-1}" = 1 ]; then
+      echo "timeline, one task at a time:"
+      python3 "$(dirname "$0")/slurm_timeline.py" "$TMP" slurm_array1 sarray1
+    fi ;;
   *) echo "bench_batch.sh: unknown part '$part' (expected pool, slurm)" >&2; exit 2 ;;
   esac
 done

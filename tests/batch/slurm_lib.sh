@@ -1,7 +1,8 @@
 # A one-node Slurm made by a test (sourced after lib.sh): munged as the munge user with a private socket and
 # key, slurmctld and slurmd in the foreground (their PIDs known), a configuration written here with unique
 # ports and folders (facts in shared/DESIGN.md "Batch on a cluster"). slurm_stop cancels the jobs first,
-# then stops the daemons by PID; the test's trap calls it.
+# then stops the daemons by PID; the test's trap calls it. SLURM_EXTRA_CONF (lines) is appended to the
+# configuration: the benchmark's log settings (millisecond timestamps, debug levels) go there, never the test's.
 SLURM_PIDS=()
 slurm_free_port() { python3 -c "import socket; s=socket.socket(); s.bind(('127.0.0.1', 0)); print(s.getsockname()[1])"; }
 
@@ -50,6 +51,7 @@ SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
 NodeName=rfnode NodeHostname=localhost NodeAddr=127.0.0.1 CPUs=2 State=UNKNOWN
 PartitionName=debug Nodes=rfnode Default=YES MaxTime=INFINITE State=UP
+${SLURM_EXTRA_CONF:-}
 CONF
   export SLURM_CONF=$d/etc/slurm.conf
   for i in $(seq 1 100); do [ -S "$MUNGE_SOCKET" ] && break; sleep 0.05; done

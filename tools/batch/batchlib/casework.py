@@ -50,6 +50,30 @@ def _sha256(path):
     return _sha_cache[key]
 
 
+def save_hashes(path, files):
+    """Writes the files' SHA-256 with the size and mtime they were hashed at (JSON: path -> [size, mtime_ns,
+    sha]): the Slurm engine hashes the programs once at submission, and each task preloads them
+    (preload_hashes) instead of hashing the 31 MB of a run point again (54 ms of CPU a task here)."""
+    entries = {}
+    for f in files:
+        try:
+            st = os.stat(f)
+        except OSError:
+            continue
+        sha = _sha256(f)
+        if sha is not None:
+            entries[f] = [st.st_size, st.st_mtime_ns, sha]
+    atomic.write_json(path, entries, durable=False)
+
+
+def preload_hashes(path):
+    """Fills this process's hash cache from save_hashes' file (absent or unreadable: nothing). An entry is used
+    only while its file keeps the size and mtime it was hashed at: the same rule as the cache itself, so a
+    rebuilt program is hashed afresh."""
+    for f, (size, mtime_ns, sha) in (atomic.read_json(path) or {}).items():
+        _sha_cache[(f, size, mtime_ns)] = sha
+
+
 def program_files(sweep):
     """The railflex build a point runs on: the programs its commands start (railflex run and ride; for a job
     every railflex program and script, since its stages run them) and the railflex shared libraries they load."""
@@ -186,11 +210,12 @@ def _record_done(d, result):
     atomic.fsync_dir(d)
 
 
-def run(out, sweep, point, retries, on_computed=None):
+def run(out, sweep, point, retries, on_computed=None, process_started_s=None):
     """Runs the point (up to 1 + retries attempts) unless it is complete. Returns its final state.
     on_computed(): called once the point's commands are over (done or failed for good), before its markers
     are written and synced: the pool frees the point's slot then, so that the next point computes while this
-    one waits for the disk."""
+    one waits for the disk. process_started_s: when the process that runs the point started (a Slurm task's
+    run-case), recorded in result.json beside started_unix_s (its commands' start) and wall_s."""
     st, _ = state(out, sweep, point)
     if st == "done":
         return "done"
@@ -225,6 +250,8 @@ def run(out, sweep, point, retries, on_computed=None):
             result = {"point": point["id"], "index": point["index"], "values": point["values"], "set": point["set"],
                       "sweep_hash": sweep["hash"], "build": build, "attempts": attempts, "started_unix_s": start,
                       "wall_s": time.time() - start}
+            if process_started_s is not None:
+                result["process_started_unix_s"] = process_started_s
             if on_computed:
                 on_computed()
             _record_done(d, result)

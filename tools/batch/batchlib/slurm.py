@@ -3,7 +3,8 @@ each task `railflex-batch run-case OUT INDEX` (the local pool's worker), and an 
 `--dependency=afterok:ARRAY` runs `railflex-batch aggregate OUT` after it. A failing case is recorded by
 its task, which still exits 0 (failures never block the aggregation); a cancelled or killed task leaves
 its case incomplete, the aggregation job is then dropped (--kill-on-invalid-dep=yes) and a rerun submits
-what is missing. Every client call names SLURM_CONF when it is set."""
+what is missing. Every client call names SLURM_CONF when it is set. What a task costs besides its case and what
+this engine does about it: docs/batch.md "Engines" and docs/PERFORMANCE.md (round 7)."""
 import os
 import shlex
 import shutil
@@ -67,15 +68,20 @@ def submit(out, sweep, entry, limit, retries, extra_args):
                                  % old[key])
             _call(["scancel", str(old[key])])  # a stale aggregation job of an earlier submission
     todo = [p["index"] for p in sweep["points"] if casework.state(out, sweep, p)[0] != "done"]
-    py = shlex.quote(sys.executable)
+    # the interpreter that runs the engine (sys.executable: resolved once, not the pyenv shim that started it, which
+    # costs about 0.3 s a start), with -S: the engine needs the standard library alone, and site's .pth files
+    # cost 0.05-0.1 s a start here
+    py = shlex.quote(sys.executable) + " -S"
+    casework.save_hashes(os.path.join(sdir, "build.json"), casework.program_files(sweep))
     env = "export SLURM_CONF=%s\n" % shlex.quote(os.environ["SLURM_CONF"]) if "SLURM_CONF" in os.environ else ""
     task = os.path.join(sdir, "task.sh")
     atomic.write_text(task, "#!/bin/sh\n# one sweep point per array task (railflex batch, docs/batch.md)\n%s"
                             "exec %s %s run-case %s \"$SLURM_ARRAY_TASK_ID\" --retry %d\n"
                       % (env, py, shlex.quote(entry), shlex.quote(out), retries))
     agg = os.path.join(sdir, "aggregate.sh")
-    atomic.write_text(agg, "#!/bin/sh\n# after the array: the sweep table, plots and report\n%sexec %s %s aggregate %s\n"
-                      % (env, py, shlex.quote(entry), shlex.quote(out)))
+    atomic.write_text(agg, "#!/bin/sh\n# after the array: the sweep table, plots and report; then the marker that "
+                           "`--wait` watches for\n%sexec %s %s aggregate %s --done-marker %s\n"
+                      % (env, py, shlex.quote(entry), shlex.quote(out), shlex.quote(_marker(out))))
     common = ["--chdir", out] + list(extra_args)
     ids = {"array": None, "aggregate": None, "indices": todo}
     if todo:
@@ -92,10 +98,32 @@ def submit(out, sweep, entry, limit, retries, extra_args):
     return ids
 
 
-def wait(ids, poll_s=0.5, timeout_s=None):
-    """Until neither the array nor the aggregation job is queued or running."""
-    start = time.time()
-    while any(ids.get(k) and _alive(ids[k]) for k in ("array", "aggregate")):
-        if timeout_s and time.time() - start > timeout_s:
+def _marker(out):
+    return os.path.join(out, "slurm", "aggregated.json")
+
+
+def mark_aggregated(path):
+    """The aggregation job's last act: its job id in the marker, after the sweep's files are written and synced."""
+    atomic.write_json(path, {"job": os.environ.get("SLURM_JOB_ID", ""), "unix_s": time.time()})
+
+
+def wait(ids, out, poll_s=0.05, squeue_s=1.0, timeout_s=None):
+    """Until the aggregation job has written its marker (this submission's job id), or neither the array nor
+    the aggregation job is queued or running any more (a cancelled task drops the aggregation job, which then
+    never runs). The marker is a stat every poll_s (on a shared file system its attributes may be cached for a
+    few seconds; squeue every squeue_s is the fallback); it used to be squeue alone every 0.5 s, which returned
+    0.25 s late on average plus the squeue calls' own time."""
+    start = time.monotonic()
+    marker, next_squeue = _marker(out), start
+    while True:
+        m = atomic.read_json(marker)
+        if m and ids.get("aggregate") and str(m.get("job")) == str(ids["aggregate"]):
+            return
+        now = time.monotonic()
+        if now >= next_squeue:
+            if not any(ids.get(k) and _alive(ids[k]) for k in ("aggregate", "array")):
+                return
+            next_squeue = now + squeue_s
+        if timeout_s and now - start > timeout_s:
             raise SlurmError("jobs %s still running after %g s" % (ids, timeout_s))
         time.sleep(poll_s)
