@@ -8,9 +8,8 @@ import math
 import os
 import shutil
 import statistics
-import subprocess
 
-from . import atomic, casework
+from . import atomic, casework, gnuplot
 
 FIGURES = [  # (column, ride.json axis, key)
     ("v_acc_max_m_per_s2", "vertical", "max_abs_m_per_s2"),
@@ -116,8 +115,9 @@ def _gnuplot_script(png, title, xlabel, ylabel, series, bands=False, logy=False,
     return "\n".join(lines) + "\n"
 
 
-def plots(out_dir, sweep, keys, rows, group_keys, groups):
-    """PNG plots of every figure against the sweep's x key. Returns the list of files made."""
+def plots(out_dir, sweep, keys, rows, group_keys, groups, batch=None):
+    """PNG plots of every figure against the sweep's x key. Returns the list of files made. batch: a
+    gnuplot.Batch that draws them later with the other plots (None: drawn here)."""
     x = sweep["x"]
     if x is None or shutil.which("gnuplot") is None:
         return []
@@ -143,6 +143,7 @@ def plots(out_dir, sweep, keys, rows, group_keys, groups):
                 f.write("".join(" " + (repr(float(g[c + s])) if c + s in g else "?") for s in ("_mean", "_min", "_max")))
             f.write("\n")
     made = []
+    own = gnuplot.Batch()
     xl = x
 
     def col(c):
@@ -179,11 +180,9 @@ def plots(out_dir, sweep, keys, rows, group_keys, groups):
         script = _gnuplot_script(png, title, xl, ylabel, series, bands, logy, ymax)
         with open(os.path.join(out_dir, png + ".gp"), "w") as f:
             f.write(script)
-        r = subprocess.run(["gnuplot", png + ".gp"], cwd=out_dir, capture_output=True, text=True)
-        if r.returncode == 0 and os.path.exists(os.path.join(out_dir, png)):
-            made.append(png)
-        else:
-            raise RuntimeError("gnuplot failed on %s: %s" % (png, r.stderr.strip()))
+        (batch or own).add(out_dir, png + ".gp", png)
+        made.append(png)  # (Batch.run raises when one is not made)
+    own.run()
     return made
 
 
@@ -211,7 +210,7 @@ def markdown(keys, rows):
     return "\n".join(lines) + "\n"
 
 
-def run(out, sweep):
+def run(out, sweep, batch=None):
     keys, rows = table(out, sweep)
     columns = ["id", "state"] + keys + [f[0] for f in FIGURES] + SAFETY + ["reason"]
     atomic.write_text(os.path.join(out, "sweep_table.csv"), _csv(rows, columns))
@@ -221,5 +220,5 @@ def run(out, sweep):
     group_keys, groups = spread(sweep, keys, rows)
     atomic.write_json(os.path.join(out, "sweep_spread.json"), {"sweep": sweep["id"], "group_keys": group_keys,
                                                                "seed_keys": sweep["seed_keys"], "groups": groups})
-    made = plots(os.path.join(out, "report"), sweep, keys, rows, group_keys, groups)
+    made = plots(os.path.join(out, "report"), sweep, keys, rows, group_keys, groups, batch)
     return keys, rows, groups, made

@@ -5,9 +5,8 @@ import datetime
 import html
 import os
 import shutil
-import subprocess
 
-from . import atomic
+from . import atomic, gnuplot
 
 STYLE = """body{font-family:DejaVu Sans,Arial,sans-serif;margin:24px;color:#222}
 table{border-collapse:collapse;font-size:13px;margin:8px 0 20px}th,td{border:1px solid #bbb;padding:3px 7px;text-align:right}
@@ -61,9 +60,9 @@ def sweep_report(out, sweep, columns, rows, groups, plots, revision):
     return os.path.join(d, "index.html")
 
 
-def _windows_plot(d, ride):
+def _windows_plot(d, ride, batch):
     """sperling_windows.png: W of every window against its start time, per sensor and direction, with the
-    grade-1 limit (3.5); None when there are no windows or no gnuplot."""
+    grade-1 limit (3.5), queued in BATCH (a gnuplot.Batch); None when there are no windows or no gnuplot."""
     sensors = ride.get("sensors", [])
     window_s = (ride.get("method") or {}).get("window_s", 5.0)
     if not sensors or not any(s["vertical"]["sperling_windows"] for s in sensors) or shutil.which("gnuplot") is None:
@@ -85,14 +84,14 @@ def _windows_plot(d, ride):
         "set label 'grade 1 limit 3.5' at graph 0.01, first 3.6 font ',9'", "plot " + ", ".join(series)]) + "\n"
     with open(os.path.join(d, "sperling_windows.gp"), "w") as f:
         f.write(script)
-    r = subprocess.run(["gnuplot", "sperling_windows.gp"], cwd=d, capture_output=True, text=True)
-    if r.returncode != 0:
-        raise RuntimeError("gnuplot failed on %s/sperling_windows.png: %s" % (d, r.stderr.strip()))
+    batch.add(d, "sperling_windows.gp", "sperling_windows.png")
     return "sperling_windows.png"
 
 
-def job_report(case_dir, title):
-    """CASE_DIR/report/index.html from ride.json, fatigue_summary.json, summary.json and life.png."""
+def job_report(case_dir, title, batch=None):
+    """CASE_DIR/report/index.html from ride.json, fatigue_summary.json, summary.json and life.png. batch: a
+    gnuplot.Batch that draws its plot later with the others (None: drawn here)."""
+    own = gnuplot.Batch()
     d = os.path.join(case_dir, "report")
     os.makedirs(d, exist_ok=True)
     ride = atomic.read_json(os.path.join(case_dir, "ride.json")) or {}
@@ -108,7 +107,8 @@ def job_report(case_dir, title):
     body.append("<h2>Ride quality (GB 5599-85)</h2><p>%s stream.</p>" % ("Complete" if ride.get("complete") else "INCOMPLETE"))
     if rows:
         body.append(_table(list(rows[0]), rows))
-    png = _windows_plot(d, ride)
+    png = _windows_plot(d, ride, batch or own)
+    own.run()
     if png:
         body.append("<img src='%s' alt='Sperling per window'>" % png)
     if ride.get("wheels"):
