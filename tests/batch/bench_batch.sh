@@ -9,7 +9,11 @@
 # slurm: overhead per task of Slurm job arrays on the one-node Slurm of test 4: N tasks (RF_BENCH_TASKS,
 #        default 4) of about RF_BENCH_CASE_S seconds of CPU work each (default 60, calibrated on one case);
 #        the array with 2 tasks at a time and, unless RF_BENCH_SLURM_LIMIT1=0, with one at a time (--limit 1),
-#        whose excess over the baseline is Slurm's own cost without the 2-vCPU machine's two-at-once slowdown.
+#        whose excess over the baseline is Slurm's own cost without the 2-vCPU machine's two-at-once slowdown,
+#        split into the cases' own wall under Slurm and everything else; then the local pool -j 2 (unless
+#        RF_BENCH_SLURM_POOL=0) and a timeline of each array from the daemons' logs (slurm_timeline.py).
+#        RF_BENCH_SLURM_T_END_S skips the calibration; RF_BENCH_KEEP=DIR keeps the logs and result files;
+#        RF_BENCH_SLURM_DEBUG sets both daemons' log level (default slurmctld info, slurmd verbose).
 # Baseline, measured in the same run: the same cases one after the other, `railflex run` + `railflex ride`
 # called directly (no engine), run in two halves that bracket the engine's run in time, so that a load that
 # drifts during the benchmark weighs on both alike. Every phase's CPU time (user + system of it and its
@@ -20,7 +24,7 @@ source "$(dirname "$0")/slurm_lib.sh"
 keep() { # RF_BENCH_KEEP=DIR: the Slurm logs, the phases and every result.json / jobs.json kept for a timeline
   [ -n "${RF_BENCH_KEEP:-}" ] || return 0
   mkdir -p "$RF_BENCH_KEEP"
-  (cd "$TMP" && find . \( -name result.json -o -name jobs.json -o -name phases -o -name '*.log' -o -name 'task-*.out' \
+  (cd "$TMP" && find . \( -name result.json -o -name jobs.json -o -name phases -o -path ./cases -o -name '*.log' -o -name 'task-*.out' \
     -o -name 'aggregate-*.out' -o -name slurm.conf -o -name jobcomp.txt -o -name 'time.*' \) -print0 |
     tar -cf - --null -T -) | tar -xf - -C "$RF_BENCH_KEEP"
 }

@@ -60,7 +60,7 @@ def main():
         m = re.match(r"_slurm_rpc_submit_batch_job: JobId=(\d+)", msg)
         if m:
             submit[m.group(1)] = t
-        m = re.match(r"sched: Allocate JobId=(\d+)(?:_(\d+)\((\d+)\))?", msg)
+        m = re.match(r"(?:sched: Allocate|sched/backfill: _start_job: Started) JobId=(\d+)(?:_(\d+)\((\d+)\))?", msg)
         if m:
             jid = m.group(3) or m.group(1)
             alloc[jid] = t
