@@ -41,7 +41,7 @@ expect "signal with a bad line" 2 "sig.txt:3: expected one finite number per lin
 expect "unknown Miner rule" 2 "expected curve, elementary, original or haibach" -- "$railflex" fatigue damage --in "$work/sig.txt" --sn EN1993:71 --miner modified
 # two sources are a sequence of two records (docs/fatigue.md "A sequence of records"), which needs its own folder
 expect "two channel sources at once without --out" 2 "a sequence of 2 records needs --out DIR" -- "$railflex" fatigue --stresses "$c/stresses.csv" --loadmap "$c/loadmap.toml" --channels "$c/channels.csv" --log x.lcmlog
-expect "a live stream and a log at once" 2 "exactly one of --channels, --log, --lcm" -- "$railflex" fatigue --stresses "$c/stresses.csv" --loadmap "$c/loadmap.toml" --lcm udpm:// --log x.lcmlog
+expect "a live stream and a log at once" 2 "exactly one of --channels, --log, --lcm" -- "$railflex" fatigue --stresses "$c/stresses.csv" --loadmap "$c/loadmap.toml" --lcm memq:// --log x.lcmlog
 expect "an unknown option" 2 "did you mean '--threads'?" -- "$railflex" fatigue --stresses "$c/stresses.csv" --loadmap "$c/loadmap.toml" --channels "$c/channels.csv" --thread 2
 expect "a log that is not there" 2 "no-such.lcmlog" -- "$railflex" fatigue --stresses "$c/stresses.csv" --loadmap "$c/loadmap.toml" --log "$work/no-such.lcmlog"
 

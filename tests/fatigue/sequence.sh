@@ -154,7 +154,7 @@ expect "a missing stress file" 2 "record 2: --stresses $work/none.csv: cannot re
 expect "a sequence without --out" 2 "needs --out DIR" -- \
   fat --stresses "$c/stresses.csv" --loadmap "$c/loadmap.toml" --channels "$c/channels.csv" --channels "$c/channels.csv"
 expect "a sequence with --lcm" 2 "takes no --lcm" -- \
-  fat --stresses "$c/stresses.csv" --loadmap "$c/loadmap.toml" --channels "$c/channels.csv" --channels "$c/channels.csv" --lcm udpm:// --out "$work/bad"
+  fat --stresses "$c/stresses.csv" --loadmap "$c/loadmap.toml" --channels "$c/channels.csv" --channels "$c/channels.csv" --lcm memq:// --out "$work/bad"
 expect "a --loadmap after the last record" 2 "--loadmap after the last --log/--channels belongs to no record" -- \
   fat --stresses "$c/stresses.csv" --loadmap "$c/loadmap.toml" --channels "$c/channels.csv" --channels "$c/channels.csv" --loadmap "$c/loadmap.toml" --out "$work/bad"
 sed 's/channel = "cp2.force.z"/channel = "cp2.force.zz"/' "$work/empty.toml" > "$work/chan.toml"
