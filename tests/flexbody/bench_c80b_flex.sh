@@ -16,23 +16,7 @@ echo "C80B ride, rigid and flexible (8 modes), ${d} m at 100 km/h; load average 
 for m in rigid flexible; do
   c="$root/cases/c80b/ride.toml"
   [ $m = flexible ] && c="$work/prep/flexbody/case.toml"
-  python3 - "$m" "$d" "$work/$m" "${pin[@]}" "$railflex" run "$c" --set integrator.distance_m="$d" \
-    --out "$work/$m" --quiet <<'PY' || { echo "FAIL $m run"; exit 1; }
-import json, resource, subprocess, sys, time
-name, dist, out, cmd = sys.argv[1], float(sys.argv[2]), sys.argv[3], sys.argv[4:]
-t0 = time.monotonic()
-rc = subprocess.call(cmd)
-wall = time.monotonic() - t0
-ru = resource.getrusage(resource.RUSAGE_CHILDREN)
-cpu = ru.ru_utime + ru.ru_stime
-if rc != 0:
-    sys.exit(rc)
-s = json.load(open(out + "/summary.json"))
-st, t = s["steps"], s["integrator"]["t_end_s"]
-print("%-9s %6.0f m, %6.2f s simulated: CPU %8.2f s, real-time factor (CPU) %6.3f; wall %8.2f s; %d steps, "
-      "%d rhs (+%d for %d Jacobians), %d error-test and %d Newton failures"
-      % (name, dist, t, cpu, t / cpu, wall, st["steps"], st["rhs_evals"], st["rhs_evals_for_jacobian"],
-         st["jacobian_evals"], st["error_test_failures"], st["newton_failures"]))
-PY
+  python3 "$root/tests/support/timed_run.py" "$m" "$d" "$work/$m" "${pin[@]}" "$railflex" run "$c" --set integrator.distance_m="$d" \
+    --out "$work/$m" --quiet || { echo "FAIL $m run"; exit 1; }
 done
 echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg) (a shared 2-core machine: compare within the run)"
